@@ -1,0 +1,116 @@
+"""BOLeRo's behaviour-search interfaces."""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from pathlib import Path
+
+import numpy as np
+
+from ..representation.base import Behavior, BehaviorTemplate
+
+__all__ = ["BehaviorSearch", "ContextualBehaviorSearch", "PickleResultsMixin"]
+
+
+class BehaviorSearch(ABC):
+    """Proposes behaviours and learns from their feedback (rewards, maximised)."""
+
+    @abstractmethod
+    def init(self, n_inputs: int, n_outputs: int) -> None:
+        """Set the sizes of the behaviours' inputs and outputs."""
+
+    @abstractmethod
+    def get_next_behavior(self) -> Behavior:
+        """Return the next behaviour to evaluate."""
+
+    @abstractmethod
+    def set_evaluation_feedback(self, feedbacks: np.ndarray) -> None:
+        """Report the rewards of the last behaviour's episode."""
+
+    @abstractmethod
+    def get_best_behavior(self) -> Behavior:
+        """Return the best behaviour found so far."""
+
+    @abstractmethod
+    def is_behavior_learning_done(self) -> bool:
+        """True when the search has converged or used its budget."""
+
+    @abstractmethod
+    def write_results(self, result_path: str | Path) -> None:
+        """Store what is needed to restore the best behaviour in ``result_path``."""
+
+    @abstractmethod
+    def get_behavior_from_results(self, result_path: str | Path) -> Behavior:
+        """Restore the best behaviour (and the search state) from ``result_path``."""
+
+
+class ContextualBehaviorSearch(ABC):
+    """Behaviour search over a context-dependent family of behaviours."""
+
+    @abstractmethod
+    def init(self, n_inputs: int, n_outputs: int, n_context_dims: int) -> None:
+        """Set the sizes of inputs, outputs and the context."""
+
+    @abstractmethod
+    def get_desired_context(self) -> np.ndarray | None:
+        """Context the search wants to be evaluated in next, or ``None`` for any."""
+
+    @abstractmethod
+    def set_context(self, context: np.ndarray) -> None:
+        """Context the environment actually uses for the next behaviour."""
+
+    @abstractmethod
+    def get_next_behavior(self) -> Behavior:
+        """Return the next behaviour to evaluate."""
+
+    @abstractmethod
+    def set_evaluation_feedback(self, feedbacks: np.ndarray) -> None:
+        """Report the rewards of the last behaviour's episode."""
+
+    @abstractmethod
+    def get_best_behavior_template(self) -> BehaviorTemplate:
+        """Return the best context-to-behaviour mapping found so far."""
+
+    @abstractmethod
+    def is_behavior_learning_done(self) -> bool:
+        """True when the search has converged or used its budget."""
+
+    @abstractmethod
+    def write_results(self, result_path: str | Path) -> None:
+        """Store what is needed to restore the search in ``result_path``."""
+
+    @abstractmethod
+    def get_behavior_from_results(self, result_path: str | Path) -> BehaviorTemplate:
+        """Restore the best behaviour template from ``result_path``."""
+
+
+class PickleResultsMixin:
+    """``write_results``/``get_behavior_from_results`` by pickling the whole search.
+
+    The file is written atomically (temporary file, then rename), so an interrupted
+    write never leaves a half-written result behind.
+    """
+
+    results_file = "behavior_search.pickle"
+
+    def write_results(self, result_path: str | Path) -> None:
+        import os
+        import pickle
+        import tempfile
+
+        folder = Path(result_path)
+        folder.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=folder, prefix=".tmp-")
+        with os.fdopen(fd, "wb") as f:
+            pickle.dump(self, f)
+        os.replace(tmp, folder / self.results_file)
+
+    def get_behavior_from_results(self, result_path: str | Path):
+        import pickle
+
+        with open(Path(result_path) / self.results_file, "rb") as f:
+            restored = pickle.load(f)
+        self.__dict__.update(restored.__dict__)
+        if hasattr(self, "get_best_behavior"):
+            return self.get_best_behavior()
+        return self.get_best_behavior_template()

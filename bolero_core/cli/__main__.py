@@ -1,0 +1,5 @@
+"""Allow ``python -m bolero_core.cli``."""
+
+from . import main
+
+main()

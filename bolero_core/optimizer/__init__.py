@@ -1,0 +1,5 @@
+"""Policy-search optimizers of bolero_core."""
+
+from .base import BatchOptimizerMixin, ContextualOptimizer, Optimizer
+
+__all__ = ["Optimizer", "ContextualOptimizer", "BatchOptimizerMixin"]

@@ -1,0 +1,1 @@
+"""locomotion_env: the MuJoCo EASY4-like quadruped benchmark and the paper's fitness."""

@@ -1,0 +1,1 @@
+"""sabre: SABRE-style evolution of BAGEL graph structure and parameters, on DEAP."""

@@ -1,0 +1,70 @@
+"""The package skeleton: registry, interfaces, data folders and the CLI entry point."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from bolero_core import registry
+from bolero_core.behavior_search import BehaviorSearch
+from bolero_core.environment import Environment
+from bolero_core.errors import RegistryError
+from bolero_core.evaluation import EvaluationResult, InProcessEvaluator
+from bolero_core.optimizer import Optimizer
+from bolero_core.representation import BlackBoxBehavior
+
+
+@pytest.mark.parametrize("cls", [Environment, BlackBoxBehavior, BehaviorSearch, Optimizer])
+def test_abstract_interfaces_cannot_be_instantiated(cls):
+    with pytest.raises(TypeError):
+        cls()
+
+
+def test_registry_rejects_double_registration_and_suggests_names():
+    registry.register("test_thing_xyz", dict)
+    try:
+        with pytest.raises(RegistryError, match="registered already"):
+            registry.register("test_thing_xyz", dict)
+        with pytest.raises(RegistryError, match="did you mean 'test_thing_xyz'"):
+            registry.lookup("test_thing_xzy")
+        assert registry.make("test_thing_xyz", a=1) == {"a": 1}
+    finally:
+        registry.unregister("test_thing_xyz")
+
+
+def test_registry_dotted_path():
+    assert registry.lookup("numpy.linalg.norm") is np.linalg.norm
+    with pytest.raises(RegistryError, match="cannot import"):
+        registry.lookup("no_such_module_abc.Thing")
+
+
+def test_in_process_evaluator_keeps_order():
+    def task(x, seed):
+        return EvaluationResult(fitness=x * 10 + seed)
+
+    with InProcessEvaluator(task) as ev:
+        out = ev.map([1, 2, 3], [0, 1, 2])
+    assert [r.fitness for r in out] == [10, 21, 32]
+    assert out[0].reward == -10
+
+
+def test_evaluation_result_rejects_nan():
+    with pytest.raises(ValueError, match="NaN"):
+        EvaluationResult(fitness=float("nan"))
+
+
+def test_shipped_data_folders_exist():
+    from bolero_data import graphs_dir, robots_dir
+
+    assert graphs_dir().is_dir()
+    assert robots_dir().is_dir()
+
+
+def test_cli_help_runs():
+    out = subprocess.run([sys.executable, "-m", "bolero_core.cli", "--help"],
+                         capture_output=True, text=True, check=False)
+    assert out.returncode == 0, out.stderr
+    assert "graph" in out.stdout
