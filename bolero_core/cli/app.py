@@ -37,4 +37,5 @@ def _root(
 
 
 # Command groups: importing them registers their commands on ``app``.
-from . import env, evolve, graph, plot, run  # noqa: E402, F401
+from . import env, evolve, graph, plot, run  # noqa: E402, F401, I001
+from . import graph_cpg, plot_cpg  # noqa: E402, F401

@@ -1,0 +1,3 @@
+"""Command-line module `graph_cpg` (filled in by its feature)."""
+
+from __future__ import annotations

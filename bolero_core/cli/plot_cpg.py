@@ -1,0 +1,3 @@
+"""Command-line module `plot_cpg` (filled in by its feature)."""
+
+from __future__ import annotations
