@@ -1,0 +1,248 @@
+"""Cartesian-space DMP (position and orientation quaternion) as a black-box behaviour."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import BoleroError
+from ._mp import demonstrations, import_movement_primitives, n_steps_for, read_yaml, write_yaml
+from .base import BlackBoxBehavior
+from .validation import check_meta_parameter_keys, check_vector
+
+__all__ = ["CartesianDMPBehavior", "PERMITTED_CSDMP_METAPARAMETERS"]
+
+PERMITTED_CSDMP_METAPARAMETERS = ("x0", "g", "q0", "qg", "execution_time")
+_IDENTITY = np.array([1.0, 0.0, 0.0, 0.0])
+_MODEL_KEYS = ("cs_execution_time", "cs_dt", "ft_weights")
+
+
+def _check_quaternion(q, name: str) -> np.ndarray:
+    q = check_vector(q, name, 4)
+    norm = np.linalg.norm(q)
+    if norm < 1e-12:
+        raise BoleroError(f"{name} must be a unit quaternion (w, x, y, z), got {q!r}")
+    return q / norm
+
+
+class CartesianDMPBehavior(BlackBoxBehavior):
+    """DMP of a pose: a position DMP and a quaternion DMP (Ude et al. 2014).
+
+    Inputs and outputs are 7 values: position ``x, y, z`` (m) and orientation
+    quaternion ``qw, qx, qy, qz``. The DMP reads the pose from its inputs and
+    keeps the velocities it produced itself (the environment reports none).
+
+    Parameters
+    ----------
+    execution_time : float, optional (default: 1)
+        Duration of the movement in seconds.
+    dt : float, optional (default: 0.01)
+        Time between two steps in seconds.
+    n_features : int, optional (default: 50)
+        Radial basis functions per dimension (3 position + 3 rotation dimensions).
+    configuration_file : str or Path, optional
+        Model written by :meth:`save`, loaded in :meth:`init`.
+    smooth_scaling : bool, optional (default: False)
+        Avoid a jump of the acceleration when the goal changes.
+    int_dt : float, optional (default: 0.001)
+        Internal integration step in seconds.
+
+    Attributes
+    ----------
+    x0, g : array, shape (3,)
+        Start and goal position.
+    q0, qg : array, shape (4,)
+        Start and goal orientation (``w, x, y, z``).
+    dmp_ : movement_primitives.dmp.CartesianDMP
+        The underlying movement primitive.
+    """
+
+    def __init__(
+        self,
+        execution_time: float = 1.0,
+        dt: float = 0.01,
+        n_features: int = 50,
+        configuration_file: str | Path | None = None,
+        smooth_scaling: bool = False,
+        int_dt: float = 0.001,
+    ) -> None:
+        self.execution_time = float(execution_time)
+        self.dt = float(dt)
+        self.n_features = int(n_features)
+        self.configuration_file = configuration_file
+        self.smooth_scaling = bool(smooth_scaling)
+        self.int_dt = float(int_dt)
+        self.x0 = np.zeros(3)
+        self.g = np.zeros(3)
+        self.q0 = _IDENTITY.copy()
+        self.qg = _IDENTITY.copy()
+        self.dmp_ = None
+
+    def init(self, n_inputs: int, n_outputs: int) -> None:
+        """Build the DMP; inputs and outputs must both be 7 (position + quaternion)."""
+        if n_inputs != 7 or n_outputs != 7:
+            raise BoleroError(
+                f"a Cartesian DMP needs 7 inputs and 7 outputs (x, y, z, qw, qx, qy, qz), "
+                f"got {n_inputs} and {n_outputs}"
+            )
+        model = None
+        if self.configuration_file is not None:
+            model = read_yaml(self.configuration_file, _MODEL_KEYS)
+            self.execution_time = float(model["cs_execution_time"])
+            self.dt = float(model["cs_dt"])
+            self.smooth_scaling = bool(model.get("smooth_scaling", False))
+            weights = np.asarray(model["ft_weights"], dtype=float)
+            if weights.shape[0] != 6:
+                raise BoleroError(
+                    f"{self.configuration_file}: expected 6 rows of weights, got {weights.shape}"
+                )
+            self.n_features = weights.shape[1]
+        mp = import_movement_primitives("dmp")
+        self.dmp_ = mp.CartesianDMP(
+            execution_time=self.execution_time, dt=self.dt, n_weights_per_dim=self.n_features,
+            int_dt=self.int_dt, smooth_scaling=self.smooth_scaling,
+        )
+        if model is not None:
+            self.dmp_.set_weights(weights.ravel())
+            stored = model.get("meta_parameters", {}) or {}
+            for key in ("x0", "g", "q0", "qg"):
+                if stored.get(key) is not None:
+                    setattr(self, key, np.asarray(stored[key], dtype=float))
+        self._configure()
+        self.reset()
+
+    def _configure(self) -> None:
+        self.x0 = check_vector(self.x0, "x0", 3)
+        self.g = check_vector(self.g, "g", 3)
+        self.q0 = _check_quaternion(self.q0, "q0")
+        self.qg = _check_quaternion(self.qg, "qg")
+        self.dmp_.configure(
+            start_y=np.hstack((self.x0, self.q0)), goal_y=np.hstack((self.g, self.qg))
+        )
+        if self.dmp_.execution_time_ != self.execution_time:
+            self.dmp_.execution_time_ = self.execution_time
+        self.dmp_.dt_ = self.dt
+        self.n_steps_ = n_steps_for(self.execution_time, self.dt)
+
+    def set_meta_parameters(self, keys: Sequence[str], meta_parameters: Sequence) -> None:
+        """Set ``x0``, ``g`` (shape (3,)), ``q0``, ``qg`` (shape (4,)) or ``execution_time``."""
+        keys = list(keys)
+        check_meta_parameter_keys(keys, PERMITTED_CSDMP_METAPARAMETERS, "CartesianDMPBehavior")
+        for key, value in zip(keys, meta_parameters, strict=True):
+            if key == "execution_time":
+                self.execution_time = float(value)
+            else:
+                setattr(self, key, np.array(value, dtype=float))
+        if self.dmp_ is not None:
+            self._configure()
+
+    def set_inputs(self, inputs: np.ndarray) -> None:
+        """Current pose, shape (7,): position, then quaternion ``w, x, y, z``."""
+        self.last_y_[:] = inputs[:7]
+
+    def get_outputs(self, outputs: np.ndarray) -> None:
+        """Desired pose, shape (7,)."""
+        outputs[:7] = self.y_
+
+    def step(self) -> None:
+        """Integrate from the last pose to the next time step."""
+        k = self.step_index_
+        if k == 0:
+            self.y_[:] = self.dmp_.start_y
+            self.yd_[:] = 0.0
+        elif k < self.n_steps_:
+            self.dmp_.t = (k - 1) * self.dt
+            y, yd = self.dmp_.step(self.last_y_.copy(), self.yd_.copy())
+            self.y_[:] = y
+            self.yd_[:] = yd
+        else:
+            self.y_[:] = self.last_y_
+            self.yd_[:] = 0.0
+        self.step_index_ = k + 1
+
+    def can_step(self) -> bool:
+        """True until the step at ``execution_time`` has been computed."""
+        return self.step_index_ < self.n_steps_
+
+    def reset(self) -> None:
+        """Return to the start of the movement."""
+        self.last_y_ = np.hstack((self.x0, self.q0))
+        self.y_ = self.last_y_.copy()
+        self.yd_ = np.zeros(6)
+        self.step_index_ = 0
+        self.dmp_.reset()
+
+    def get_n_params(self) -> int:
+        """Number of weights, ``6 * n_features``."""
+        return 6 * self.dmp_.n_weights_per_dim
+
+    def get_params(self) -> np.ndarray:
+        """Weights, shape (6 * n_features,): position dimensions, then rotation."""
+        return self.dmp_.get_weights().copy()
+
+    def set_params(self, params: np.ndarray) -> None:
+        """Replace the weights, shape (6 * n_features,)."""
+        self.dmp_.set_weights(check_vector(params, "params", self.get_n_params()))
+
+    def imitate(self, X, alpha: float = 0.0, allow_final_velocity: bool = False) -> None:
+        """Learn the weights from one demonstrated pose trajectory.
+
+        Parameters
+        ----------
+        X : array, shape (7, n_steps, 1) or (n_steps, 7)
+            Demonstrated poses sampled uniformly over ``execution_time``.
+        alpha : float, optional (default: 0)
+            Ridge regularisation of the weight regression.
+        allow_final_velocity : bool, optional (default: False)
+            Keep the demonstration's final velocity.
+
+        Notes
+        -----
+        Start and goal are set to the demonstration's.
+        """
+        demos = demonstrations(X, 7)
+        if len(demos) != 1:
+            raise BoleroError(f"a DMP imitates one demonstration, got {len(demos)}")
+        Y = demos[0].copy()
+        Y[:, 3:] /= np.linalg.norm(Y[:, 3:], axis=1, keepdims=True)
+        T = np.linspace(0.0, self.execution_time, len(Y))
+        self.dmp_.imitate(
+            T, Y, regularization_coefficient=alpha, allow_final_velocity=allow_final_velocity
+        )
+        self.x0, self.q0 = Y[0, :3].copy(), Y[0, 3:].copy()
+        self.g, self.qg = Y[-1, :3].copy(), Y[-1, 3:].copy()
+        self._configure()
+        self.reset()
+
+    def trajectory(self) -> np.ndarray:
+        """Poses of the open-loop movement, shape (n_steps, 7)."""
+        pose = np.hstack((self.x0, self.q0))
+        self.reset()
+        rows = []
+        while self.can_step():
+            self.set_inputs(pose)
+            self.step()
+            self.get_outputs(pose)
+            rows.append(pose.copy())
+        self.reset()
+        return np.asarray(rows)
+
+    def save(self, filename: str | Path) -> None:
+        """Write the model and its meta-parameters to a YAML file."""
+        write_yaml(filename, {
+            "name": "CartesianDMPBehavior",
+            "smooth_scaling": self.smooth_scaling,
+            "cs_execution_time": self.execution_time,
+            "cs_dt": self.dt,
+            "ft_weights": self.dmp_.get_weights().reshape(6, -1),
+            "meta_parameters": {"x0": self.x0, "g": self.g, "q0": self.q0, "qg": self.qg},
+        })
+
+    @classmethod
+    def load(cls, filename: str | Path) -> CartesianDMPBehavior:
+        """Read a model written by :meth:`save`; the behaviour is initialised."""
+        behavior = cls(configuration_file=filename)
+        behavior.init(7, 7)
+        return behavior

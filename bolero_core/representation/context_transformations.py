@@ -1,0 +1,107 @@
+"""Context features for contextual upper-level policies.
+
+A context transformation maps a context ``s``, shape (n_context_dims,), to a
+feature vector ``phi(s)``. Polynomial features are ordered by decreasing degree
+and always end with the constant 1 (the bias), which
+:class:`~bolero_core.representation.ul_policies.LinearGaussianPolicy` expects in
+the last position.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Callable
+
+import numpy as np
+
+from ..errors import BoleroError, close_matches
+
+__all__ = [
+    "constant",
+    "linear",
+    "affine",
+    "quadratic",
+    "cubic",
+    "polynomial",
+    "CONTEXT_TRANSFORMATIONS",
+    "get_context_transformation",
+]
+
+
+def constant(context: np.ndarray) -> np.ndarray:
+    """Feature ``[1]``: the policy ignores the context."""
+    return np.ones(1)
+
+
+def linear(context: np.ndarray) -> np.ndarray:
+    """The context itself, shape (n_context_dims,)."""
+    return np.asarray(context, dtype=float).ravel().copy()
+
+
+def polynomial(context: np.ndarray, n_degrees: int = 2) -> np.ndarray:
+    """All monomials of the context up to degree ``n_degrees``.
+
+    Parameters
+    ----------
+    context : array-like, shape (n_context_dims,)
+        Context.
+    n_degrees : int, optional (default: 2)
+        Highest total degree.
+
+    Returns
+    -------
+    features : array, shape (binom(n_context_dims + n_degrees, n_degrees),)
+        Monomials of degree ``n_degrees`` first, then lower degrees; the last
+        feature is the constant 1.
+    """
+    s = np.asarray(context, dtype=float).ravel()
+    features = []
+    for degree in range(n_degrees, 0, -1):
+        for indices in itertools.combinations_with_replacement(range(len(s)), degree):
+            features.append(np.prod(s[list(indices)]))
+    features.append(1.0)
+    return np.array(features)
+
+
+def affine(context: np.ndarray) -> np.ndarray:
+    """``[s_1, ..., s_n, 1]``."""
+    return polynomial(context, 1)
+
+
+def quadratic(context: np.ndarray) -> np.ndarray:
+    """Monomials up to degree 2, ending with 1."""
+    return polynomial(context, 2)
+
+
+def cubic(context: np.ndarray) -> np.ndarray:
+    """Monomials up to degree 3, ending with 1."""
+    return polynomial(context, 3)
+
+
+CONTEXT_TRANSFORMATIONS: dict[str, Callable[[np.ndarray], np.ndarray]] = {
+    "constant": constant,
+    "linear": linear,
+    "affine": affine,
+    "quadratic": quadratic,
+    "cubic": cubic,
+}
+
+
+def get_context_transformation(
+    transformation: str | Callable[[np.ndarray], np.ndarray] | None,
+) -> Callable[[np.ndarray], np.ndarray]:
+    """Return the transformation named ``transformation`` (``None`` means affine).
+
+    A callable is returned unchanged; it must be picklable (a module-level
+    function) for the policy to be picklable.
+    """
+    if transformation is None:
+        return affine
+    if callable(transformation):
+        return transformation
+    if transformation in CONTEXT_TRANSFORMATIONS:
+        return CONTEXT_TRANSFORMATIONS[transformation]
+    raise BoleroError(
+        f"unknown context transformation {transformation!r}, use one of "
+        f"{sorted(CONTEXT_TRANSFORMATIONS)}{close_matches(str(transformation), CONTEXT_TRANSFORMATIONS)}"
+    )

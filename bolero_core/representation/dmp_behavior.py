@@ -1,0 +1,401 @@
+"""Dynamical movement primitive (DMP) as a black-box behaviour.
+
+The dynamics are those of :mod:`movement_primitives` (BOLeRo's maintained
+successor); this module gives them BOLeRo's behaviour interface: inputs and
+outputs are positions, then velocities, then accelerations
+(``x x v v a a`` for two task dimensions), the parameters are the forcing-term
+weights, and ``x0``, ``g``, ``gd`` and ``execution_time`` are meta-parameters.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import BoleroError
+from ._mp import (
+    demonstrations,
+    import_movement_primitives,
+    n_steps_for,
+    read_yaml,
+    write_yaml,
+)
+from .base import BlackBoxBehavior
+from .validation import check_meta_parameter_keys, check_vector
+
+__all__ = ["DMPBehavior", "PERMITTED_DMP_METAPARAMETERS"]
+
+PERMITTED_DMP_METAPARAMETERS = ("x0", "g", "gd", "execution_time")
+_MODEL_KEYS = ("cs_execution_time", "cs_dt", "ts_alpha_z", "ts_beta_z", "ft_weights")
+
+
+class DMPBehavior(BlackBoxBehavior):
+    """Dynamical movement primitive whose forcing-term weights are the parameters.
+
+    The DMP integrates from the state the environment reports (closed loop, as
+    in BOLeRo): step ``k`` produces the desired state at time ``k * dt``, from
+    the start state at ``k = 0`` to the end at ``execution_time``;
+    :meth:`can_step` is False afterwards and further steps hold the last
+    position with zero velocity and acceleration.
+
+    Parameters
+    ----------
+    execution_time : float, optional (default: 1)
+        Duration of the movement in seconds.
+    dt : float, optional (default: 0.01)
+        Time between two steps in seconds.
+    n_features : int, optional (default: 50)
+        Radial basis functions (weights) per task dimension.
+    configuration_file : str or Path, optional
+        Model file written by :meth:`save`; when given, the model (and any
+        meta-parameters stored with it) are loaded in :meth:`init` and the
+        other constructor arguments are ignored.
+    final_velocity : bool, optional (default: False)
+        Use the formulation with a goal velocity (Muelling et al. 2013, as
+        BOLeRo's C++ DMP), which supports the meta-parameter ``gd``. The
+        default is the Ijspeert et al. (2013) formulation, whose integration is
+        compiled in movement_primitives and about ten times faster.
+    smooth_scaling : bool, optional (default: False)
+        Avoid a jump of the acceleration when the goal changes (Ijspeert
+        formulation only).
+    alpha_y, beta_y : float, optional (default: 25, 6.25)
+        Gains of the transformation system.
+    int_dt : float, optional (default: 0.001)
+        Internal integration step in seconds.
+
+    Attributes
+    ----------
+    n_task_dims : int
+        Number of task dimensions (a third of the inputs), set by :meth:`init`.
+    x0, g, gd : array, shape (n_task_dims,) or None
+        Start, goal and goal velocity; ``x0`` is taken from the first input
+        when not set.
+    dmp_ : movement_primitives.dmp.DMP or DMPWithFinalVelocity
+        The underlying movement primitive.
+    """
+
+    def __init__(
+        self,
+        execution_time: float = 1.0,
+        dt: float = 0.01,
+        n_features: int = 50,
+        configuration_file: str | Path | None = None,
+        final_velocity: bool = False,
+        smooth_scaling: bool = False,
+        alpha_y: float = 25.0,
+        beta_y: float = 6.25,
+        int_dt: float = 0.001,
+    ) -> None:
+        self.execution_time = float(execution_time)
+        self.dt = float(dt)
+        self.n_features = int(n_features)
+        self.configuration_file = configuration_file
+        self.final_velocity = bool(final_velocity)
+        self.smooth_scaling = bool(smooth_scaling)
+        self.alpha_y = alpha_y
+        self.beta_y = beta_y
+        self.int_dt = float(int_dt)
+        self.x0: np.ndarray | None = None
+        self.g: np.ndarray | None = None
+        self.gd: np.ndarray | None = None
+        self.dmp_ = None
+
+    # -- construction -----------------------------------------------------------------
+
+    def init(self, n_inputs: int, n_outputs: int) -> None:
+        """Build the DMP for ``n_inputs // 3`` task dimensions.
+
+        Raises
+        ------
+        BoleroError
+            If inputs and outputs differ or are not positions, velocities and
+            accelerations of the same dimensions.
+        """
+        if n_inputs != n_outputs:
+            raise BoleroError(
+                f"input and output dimensions must match, got {n_inputs} inputs and "
+                f"{n_outputs} outputs"
+            )
+        if n_inputs % 3 != 0:
+            raise BoleroError(
+                f"a DMP needs positions, velocities and accelerations (3 * n_task_dims "
+                f"values), got {n_inputs}"
+            )
+        self.n_task_dims = n_inputs // 3
+        model = None
+        if self.configuration_file is not None:
+            model = read_yaml(self.configuration_file, _MODEL_KEYS)
+            self.execution_time = float(model["cs_execution_time"])
+            self.dt = float(model["cs_dt"])
+            self.final_velocity = model.get("formulation", "ijspeert") == "final_velocity"
+            self.smooth_scaling = bool(model.get("smooth_scaling", False))
+            self.alpha_y = model["ts_alpha_z"]
+            self.beta_y = model["ts_beta_z"]
+            weights = np.asarray(model["ft_weights"], dtype=float)
+            self.n_features = weights.shape[1]
+        self.dmp_ = self._make_dmp()
+        if model is not None:
+            self._check_model_dims(weights)
+            self.dmp_.forcing_term.weights_[:, :] = weights
+            if "rbf_centers" in model:
+                self.dmp_.forcing_term.centers[:] = model["rbf_centers"]
+                self.dmp_.forcing_term.widths[:] = model["rbf_widths"]
+            stored = model.get("meta_parameters", {}) or {}
+            for key in ("x0", "g", "gd"):
+                if stored.get(key) is not None and getattr(self, key) is None:
+                    setattr(self, key, np.asarray(stored[key], dtype=float))
+        self._configure()
+        self.reset()
+
+    def _make_dmp(self):
+        mp = import_movement_primitives("dmp")
+        if self.final_velocity:
+            return mp.DMPWithFinalVelocity(
+                self.n_task_dims, execution_time=self.execution_time, dt=self.dt,
+                n_weights_per_dim=self.n_features, int_dt=self.int_dt,
+                alpha_y=self.alpha_y, beta_y=self.beta_y,
+            )
+        return mp.DMP(
+            self.n_task_dims, execution_time=self.execution_time, dt=self.dt,
+            n_weights_per_dim=self.n_features, int_dt=self.int_dt,
+            smooth_scaling=self.smooth_scaling, alpha_y=self.alpha_y, beta_y=self.beta_y,
+        )
+
+    def _check_model_dims(self, weights: np.ndarray) -> None:
+        if weights.shape[0] != self.n_task_dims:
+            raise BoleroError(
+                f"{self.configuration_file}: model has {weights.shape[0]} task dimensions, "
+                f"the environment {self.n_task_dims}"
+            )
+
+    def _configure(self) -> None:
+        """Hand the meta-parameters to the movement primitive."""
+        n = self.n_task_dims
+        for key in ("x0", "g", "gd"):
+            value = getattr(self, key)
+            if value is not None:
+                setattr(self, key, check_vector(value, key, n))
+        if self.gd is not None and np.any(self.gd != 0) and not self.final_velocity:
+            raise BoleroError(
+                "a goal velocity 'gd' needs DMPBehavior(final_velocity=True)"
+            )
+        self.dmp_.configure(
+            start_y=np.zeros(n) if self.x0 is None else self.x0.copy(),
+            goal_y=np.zeros(n) if self.g is None else self.g.copy(),
+            goal_yd=np.zeros(n) if self.gd is None else self.gd.copy(),
+        )
+        if self.dmp_.execution_time_ != self.execution_time:
+            self.dmp_.execution_time_ = self.execution_time
+        self.dmp_.dt_ = self.dt
+        self.n_steps_ = n_steps_for(self.execution_time, self.dt)
+
+    # -- behaviour interface ------------------------------------------------------------
+
+    def set_meta_parameters(self, keys: Sequence[str], meta_parameters: Sequence) -> None:
+        """Set ``x0``, ``g``, ``gd`` (arrays, shape (n_task_dims,)) or ``execution_time`` (s).
+
+        May be called before :meth:`init`; the values are applied there.
+        """
+        keys = list(keys)
+        check_meta_parameter_keys(keys, PERMITTED_DMP_METAPARAMETERS, "DMPBehavior")
+        for key, value in zip(keys, meta_parameters, strict=True):
+            if key == "execution_time":
+                self.execution_time = float(value)
+            else:
+                setattr(self, key, None if value is None else np.array(value, dtype=float))
+        if self.dmp_ is not None:
+            self._configure()
+
+    def set_inputs(self, inputs: np.ndarray) -> None:
+        """Current state, shape (3 * n_task_dims,): positions, velocities, accelerations."""
+        n = self.n_task_dims
+        self.last_y_[:] = inputs[:n]
+        self.last_yd_[:] = inputs[n : 2 * n]
+        if self.x0 is None:
+            self.x0 = self.last_y_.copy()
+            self._configure()
+
+    def get_outputs(self, outputs: np.ndarray) -> None:
+        """Desired state, shape (3 * n_task_dims,): positions, velocities, accelerations."""
+        n = self.n_task_dims
+        outputs[:n] = self.y_
+        outputs[n : 2 * n] = self.yd_
+        outputs[2 * n : 3 * n] = self.ydd_
+
+    def step(self) -> None:
+        """Integrate from the last inputs to the next time step."""
+        k = self.step_index_
+        if k == 0:
+            self.y_[:] = self.dmp_.start_y
+            self.yd_[:] = self.dmp_.start_yd
+            self.ydd_[:] = self.dmp_.start_ydd
+        elif k < self.n_steps_:
+            self.dmp_.t = (k - 1) * self.dt
+            self.dmp_.current_y = self.last_y_.copy()
+            self.dmp_.current_yd = self.last_yd_.copy()
+            self.dmp_.initialized = True
+            y, yd = self.dmp_.step(self.last_y_, self.last_yd_)
+            self.ydd_[:] = (yd - self.last_yd_) / self.dt
+            self.y_[:] = y
+            self.yd_[:] = yd
+        else:
+            self.y_[:] = self.last_y_
+            self.yd_[:] = 0.0
+            self.ydd_[:] = 0.0
+        self.step_index_ = k + 1
+
+    def can_step(self) -> bool:
+        """True until the step at ``execution_time`` has been computed."""
+        return self.step_index_ < self.n_steps_
+
+    def reset(self) -> None:
+        """Return to the start of the movement."""
+        n = self.n_task_dims
+        self.last_y_ = np.zeros(n) if self.x0 is None else self.x0.copy()
+        self.last_yd_ = np.zeros(n)
+        self.y_ = np.zeros(n)
+        self.yd_ = np.zeros(n)
+        self.ydd_ = np.zeros(n)
+        self.step_index_ = 0
+        self.dmp_.reset()
+
+    # -- parameters ---------------------------------------------------------------------
+
+    def get_n_params(self) -> int:
+        """Number of weights, ``n_task_dims * n_features``."""
+        return self.dmp_.forcing_term.weights_.size
+
+    def get_params(self) -> np.ndarray:
+        """Weights, shape (n_task_dims * n_features,): all of dimension 0 first."""
+        return self.dmp_.get_weights().copy()
+
+    def set_params(self, params: np.ndarray) -> None:
+        """Replace the weights, shape (n_task_dims * n_features,)."""
+        self.dmp_.set_weights(check_vector(params, "params", self.get_n_params()))
+
+    # -- imitation and open loop --------------------------------------------------------
+
+    def imitate(self, X, alpha: float = 0.0, allow_final_velocity: bool = True) -> None:
+        """Learn the weights from one demonstration.
+
+        Parameters
+        ----------
+        X : array, shape (n_task_dims, n_steps, 1) or (n_steps, n_task_dims)
+            Demonstrated positions (BOLeRo's layout, or one trajectory), sampled
+            uniformly over ``execution_time``.
+        alpha : float, optional (default: 0)
+            Ridge regularisation of the weight regression.
+        allow_final_velocity : bool, optional (default: True)
+            Keep the demonstration's final velocity (otherwise assume zero);
+            ignored by the final-velocity formulation, which always keeps it.
+
+        Notes
+        -----
+        Start and goal default to the demonstration's when they were not set as
+        meta-parameters.
+        """
+        demos = demonstrations(X, self.n_task_dims)
+        if len(demos) != 1:
+            raise BoleroError(f"a DMP imitates one demonstration, got {len(demos)}")
+        Y = demos[0]
+        T = np.linspace(0.0, self.execution_time, len(Y))
+        if self.final_velocity:
+            self.dmp_.imitate(T, Y, regularization_coefficient=alpha)
+        else:
+            self.dmp_.imitate(
+                T, Y, regularization_coefficient=alpha, allow_final_velocity=allow_final_velocity
+            )
+        if self.x0 is None:
+            self.x0 = Y[0].copy()
+        if self.g is None:
+            self.g = Y[-1].copy()
+        if self.gd is None and self.final_velocity:
+            self.gd = np.array(self.dmp_.goal_yd, dtype=float)
+        self._configure()
+        self.reset()
+
+    def trajectory(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Run the DMP open loop (perfect tracking) from ``x0``.
+
+        Returns
+        -------
+        X, Xd, Xdd : array, shape (n_steps, n_task_dims)
+            Positions, velocities and accelerations at ``0, dt, ..., execution_time``.
+        """
+        n = self.n_task_dims
+        state = np.zeros(3 * n)
+        state[:n] = self.dmp_.start_y
+        self.reset()
+        rows = []
+        while self.can_step():
+            self.set_inputs(state)
+            self.step()
+            self.get_outputs(state)
+            rows.append(state.copy())
+        self.reset()
+        rows = np.asarray(rows)
+        return rows[:, :n], rows[:, n : 2 * n], rows[:, 2 * n :]
+
+    # -- persistence --------------------------------------------------------------------
+
+    def save(self, filename: str | Path) -> None:
+        """Write the model and its meta-parameters to a YAML file.
+
+        The keys are those of BOLeRo's DMP model files (``ft_weights``,
+        ``rbf_centers``, ``cs_execution_time``, ...), plus ``formulation`` and
+        ``meta_parameters``; :meth:`load` or ``configuration_file`` read it.
+        """
+        ft = self.dmp_.forcing_term
+        write_yaml(filename, {
+            "name": "DMPBehavior",
+            "formulation": "final_velocity" if self.final_velocity else "ijspeert",
+            "smooth_scaling": self.smooth_scaling,
+            "cs_alpha": ft.alpha_z,
+            "cs_execution_time": self.execution_time,
+            "cs_dt": self.dt,
+            "rbf_widths": ft.widths,
+            "rbf_centers": ft.centers,
+            "ts_alpha_z": self.dmp_.alpha_y,
+            "ts_beta_z": self.dmp_.beta_y,
+            "ts_tau": self.execution_time,
+            "ts_dt": self.dt,
+            "ft_weights": ft.weights_,
+            "meta_parameters": {"x0": self.x0, "g": self.g, "gd": self.gd},
+        })
+
+    @classmethod
+    def load(cls, filename: str | Path) -> DMPBehavior:
+        """Read a model written by :meth:`save`; the behaviour is initialised."""
+        weights = np.asarray(read_yaml(filename, _MODEL_KEYS)["ft_weights"], dtype=float)
+        behavior = cls(configuration_file=filename)
+        behavior.init(3 * weights.shape[0], 3 * weights.shape[0])
+        return behavior
+
+    def save_config(self, filename: str | Path) -> None:
+        """Write the meta-parameters (BOLeRo's ``dmp_*`` configuration keys)."""
+        n = self.n_task_dims
+        zeros = np.zeros(n)
+        write_yaml(filename, {
+            "name": "DMPBehavior",
+            "dmp_execution_time": self.execution_time,
+            "dmp_startPosition": self.dmp_.start_y,
+            "dmp_startVelocity": zeros,
+            "dmp_startAcceleration": zeros,
+            "dmp_endPosition": self.dmp_.goal_y,
+            "dmp_endVelocity": self.dmp_.goal_yd,
+            "dmp_endAcceleration": zeros,
+        })
+
+    def load_config(self, filename: str | Path) -> None:
+        """Read meta-parameters written by :meth:`save_config`."""
+        config = read_yaml(filename, ("dmp_execution_time", "dmp_startPosition", "dmp_endPosition"))
+        keys = ["execution_time", "x0", "g"]
+        values = [config["dmp_execution_time"], config["dmp_startPosition"],
+                  config["dmp_endPosition"]]
+        end_velocity = np.asarray(config.get("dmp_endVelocity", []), dtype=float)
+        if end_velocity.size and (self.final_velocity or np.any(end_velocity != 0)):
+            keys.append("gd")
+            values.append(end_velocity)
+        self.set_meta_parameters(keys, values)

@@ -1,0 +1,49 @@
+"""Behaviour template = upper-level policy + black-box behaviour."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+
+from ..errors import BoleroError
+from .base import BehaviorTemplate, BlackBoxBehavior
+
+__all__ = ["HierarchicalBehaviorTemplate"]
+
+
+class HierarchicalBehaviorTemplate(BehaviorTemplate):
+    """Chooses a black-box behaviour's parameters for a context with an upper-level policy.
+
+    Parameters
+    ----------
+    upper_level_policy : callable
+        ``upper_level_policy(context, explore) -> params``, shape (n_params,); an
+        :class:`~bolero_core.representation.ul_policies.UpperLevelPolicy` or what a
+        contextual optimizer's ``best_policy()`` returns.
+    behavior : BlackBoxBehavior
+        Initialised behaviour whose parameters are set per context.
+    explore : bool, optional (default: False)
+        Sample from the policy instead of taking its mean.
+    """
+
+    def __init__(
+        self,
+        upper_level_policy: Callable[[np.ndarray, bool], np.ndarray],
+        behavior: BlackBoxBehavior,
+        explore: bool = False,
+    ) -> None:
+        if not isinstance(behavior, BlackBoxBehavior):
+            raise BoleroError(
+                f"{behavior!r} (type {type(behavior).__name__}) must be a BlackBoxBehavior"
+            )
+        self.upper_level_policy = upper_level_policy
+        self.behavior = behavior
+        self.explore = explore
+
+    def get_behavior(self, context: np.ndarray) -> BlackBoxBehavior:
+        """Set the behaviour's parameters for ``context``, shape (n_context_dims,), and return it."""
+        params = np.asarray(self.upper_level_policy(np.asarray(context, float), self.explore))
+        self.behavior.set_params(params)
+        self.behavior.reset()
+        return self.behavior
