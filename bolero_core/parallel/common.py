@@ -1,0 +1,296 @@
+"""What every back-end shares: running a chunk of evaluations and the retry policy.
+
+The policy lives here, not in each back-end, so that a timed-out or lost
+evaluation ends the same way whichever back-end ran it (DESIGN.md section 10).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import traceback
+from collections import deque
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+from ..evaluation import EvaluationResult, Task
+from .errors import ParallelError
+
+__all__ = [
+    "DEFAULT_FAILURE_FITNESS",
+    "EvaluatorStats",
+    "Ledger",
+    "THREADS_VARIABLE",
+    "available_cores",
+    "check_batch",
+    "evaluate_chunk",
+    "failure_fitness_of",
+    "has_batch_method",
+    "worker_threads",
+]
+
+#: Fitness of an evaluation that did not complete (timed out, killed its worker,
+#: raised), when the task has no ``failure_fitness`` attribute. Worse than any
+#: locomotion fitness: a collision scores at most 1e8 (DESIGN.md section 6).
+DEFAULT_FAILURE_FITNESS = 1e9
+
+#: Environment variable telling a task how many threads one evaluation batch may
+#: use in this process (set to 1 inside pool and Dask workers, which already use
+#: one process per core).
+THREADS_VARIABLE = "BOLERO_EVAL_THREADS"
+
+
+def available_cores() -> int:
+    """Number of cores this process may run on (CPU affinity, e.g. under SLURM)."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # not on Linux
+        return max(1, os.cpu_count() or 1)
+
+
+def worker_threads() -> int:
+    """Threads one batch of evaluations may use here (for ``mujoco.rollout``'s ``nthread``).
+
+    Returns
+    -------
+    n_threads : int
+        1 inside a pool or Dask worker, all available cores in the main process.
+    """
+    value = os.environ.get(THREADS_VARIABLE, "")
+    return int(value) if value.isdigit() and int(value) > 0 else available_cores()
+
+
+def failure_fitness_of(task: Task, failure_fitness: float | None = None) -> float:
+    """The fitness recorded for a failed evaluation.
+
+    Parameters
+    ----------
+    task : callable
+        Its ``failure_fitness`` attribute, when it has one, is the default.
+    failure_fitness : float, optional
+        Overrides the task's value.
+    """
+    if failure_fitness is None:
+        failure_fitness = getattr(task, "failure_fitness", DEFAULT_FAILURE_FITNESS)
+    value = float(failure_fitness)
+    if math.isnan(value):
+        raise ParallelError("failure_fitness must be a number, got NaN")
+    return value
+
+
+def has_batch_method(task: Task) -> bool:
+    """True when the task evaluates whole chunks (``task.evaluate_batch``)."""
+    return callable(getattr(task, "evaluate_batch", None))
+
+
+def check_batch(candidates: Sequence[Any], seeds: Sequence[int]) -> list[int]:
+    """Validate a batch and return its seeds as Python ints."""
+    if len(candidates) != len(seeds):
+        raise ValueError(f"got {len(candidates)} candidates but {len(seeds)} seeds")
+    return [int(s) for s in seeds]
+
+
+def _failed(fitness: float, error: str) -> EvaluationResult:
+    return EvaluationResult(fitness, {}, failed=True, error=error)
+
+
+def _describe(exc: BaseException) -> str:
+    last = traceback.extract_tb(exc.__traceback__)[-1:] if exc.__traceback__ else []
+    where = f" (at {last[0].filename}:{last[0].lineno})" if last else ""
+    return f"{type(exc).__name__}: {exc}{where}"
+
+
+def _checked(result: Any, fitness: float) -> EvaluationResult:
+    if isinstance(result, EvaluationResult):
+        return result
+    return _failed(fitness, f"the task returned {type(result).__name__}, not an EvaluationResult")
+
+
+def evaluate_chunk(
+    task: Task, candidates: Sequence[Any], seeds: Sequence[int], failure_fitness: float
+) -> list[EvaluationResult]:
+    """Evaluate a chunk where the task lives; an exception fails only its evaluation.
+
+    A task with ``evaluate_batch`` always gets its candidates through it, even a
+    chunk of one, so that results do not depend on how a batch was chunked.
+    If the batch call raises, its candidates are evaluated one by one to find
+    the culprit.
+
+    Parameters
+    ----------
+    task : callable
+        ``task(candidate, seed) -> EvaluationResult``.
+    candidates : sequence, length n
+    seeds : sequence of int, length n
+    failure_fitness : float
+        Fitness of an evaluation that raised.
+
+    Returns
+    -------
+    results : list of EvaluationResult, length n
+    """
+    if has_batch_method(task):
+        try:
+            results = list(task.evaluate_batch(list(candidates), [int(s) for s in seeds]))
+        except Exception:  # isolate the evaluation that raised below
+            results = None
+        if results is not None and len(results) == len(candidates):
+            return [_checked(r, failure_fitness) for r in results]
+        if len(candidates) > 1:
+            return [
+                r
+                for c, s in zip(candidates, seeds, strict=True)
+                for r in evaluate_chunk(task, [c], [s], failure_fitness)
+            ]
+        try:
+            results = list(task.evaluate_batch([candidates[0]], [int(seeds[0])]))
+        except Exception as exc:
+            return [_failed(failure_fitness, _describe(exc))]
+        if len(results) != 1:
+            return [_failed(failure_fitness, f"evaluate_batch returned {len(results)} results for 1")]
+        return [_checked(results[0], failure_fitness)]
+    out = []
+    for c, s in zip(candidates, seeds, strict=True):
+        try:
+            out.append(_checked(task(c, int(s)), failure_fitness))
+        except Exception as exc:
+            out.append(_failed(failure_fitness, _describe(exc)))
+    return out
+
+
+@dataclass
+class EvaluatorStats:
+    """Counters of one evaluator's infrastructure events, since it was built.
+
+    Attributes
+    ----------
+    evaluations : int
+        Results returned.
+    timeouts : int
+        Attempts stopped because they ran past the timeout.
+    worker_losses : int
+        Chunks whose worker process died under them.
+    worker_starts : int
+        Worker processes started, replacements included.
+    failed : int
+        Evaluations recorded as failed by the back-end (not by the task).
+    max_in_flight : int
+        Most chunks submitted and not yet returned at one time.
+    """
+
+    evaluations: int = 0
+    timeouts: int = 0
+    worker_losses: int = 0
+    worker_starts: int = 0
+    failed: int = 0
+    max_in_flight: int = 0
+
+
+@dataclass
+class Ledger:
+    """Bookkeeping of one batch: what is pending, what is done, what to retry.
+
+    A chunk (several indices) that times out or loses its worker is split into
+    single evaluations, since the culprit is unknown. A single evaluation gets
+    ``retries`` more attempts after a timeout, and is failed once it has lost
+    ``max_losses`` workers (a candidate that crashes the simulator must not
+    stall the run).
+
+    Parameters
+    ----------
+    n : int
+        Batch size.
+    chunk_size : int
+        Indices per job at the start.
+    timeout : float or None
+        Seconds per evaluation.
+    retries : int
+        Extra attempts after a timeout.
+    max_losses : int
+        Worker deaths one evaluation may cause before it is failed.
+    failure_fitness : float
+    stats : EvaluatorStats
+        Updated in place.
+    """
+
+    n: int
+    chunk_size: int
+    timeout: float | None
+    retries: int
+    max_losses: int
+    failure_fitness: float
+    stats: EvaluatorStats
+    results: list[EvaluationResult | None] = field(init=False)
+    pending: deque[tuple[int, ...]] = field(init=False)
+    _timeouts: list[int] = field(init=False)
+    _losses: list[int] = field(init=False)
+    _left: int = field(init=False)
+
+    def __post_init__(self) -> None:
+        self.results = [None] * self.n
+        step = max(1, int(self.chunk_size))
+        self.pending = deque(tuple(range(i, min(i + step, self.n))) for i in range(0, self.n, step))
+        self._timeouts = [0] * self.n
+        self._losses = [0] * self.n
+        self._left = self.n
+
+    @property
+    def done(self) -> bool:
+        """True when every index has a result."""
+        return self._left == 0
+
+    def next_job(self) -> tuple[int, ...] | None:
+        """The next chunk of indices to run, or None."""
+        return self.pending.popleft() if self.pending else None
+
+    def deadline(self, job: tuple[int, ...]) -> float | None:
+        """Seconds a job may run (the timeout per evaluation times its size)."""
+        return None if self.timeout is None else self.timeout * len(job)
+
+    def complete(self, job: tuple[int, ...], results: Sequence[EvaluationResult]) -> None:
+        """Record the results of a job, in its order."""
+        if len(results) != len(job):
+            raise ParallelError(f"a worker returned {len(results)} results for {len(job)}")
+        for i, r in zip(job, results, strict=True):
+            self._set(i, r)
+
+    def timed_out(self, job: tuple[int, ...]) -> None:
+        """A job ran past its deadline and was stopped."""
+        self.stats.timeouts += 1
+        if self._split(job):
+            return
+        (i,) = job
+        self._timeouts[i] += 1
+        if self._timeouts[i] > self.retries:
+            self._fail(i, f"timed out after {self.timeout:g} s ({self._timeouts[i]} attempts)")
+        else:
+            self.pending.appendleft(job)
+
+    def lost(self, job: tuple[int, ...], reason: str, final: bool = False) -> None:
+        """The worker running a job died; ``final`` when the engine retried already."""
+        self.stats.worker_losses += 1
+        if self._split(job):
+            return
+        (i,) = job
+        self._losses[i] += 1
+        if final or self._losses[i] >= self.max_losses:
+            self._fail(i, f"its worker process died ({reason})")
+        else:
+            self.pending.appendleft(job)
+
+    def _split(self, job: tuple[int, ...]) -> bool:
+        if len(job) == 1:
+            return False
+        self.pending.extendleft((i,) for i in reversed(job))
+        return True
+
+    def _fail(self, i: int, error: str) -> None:
+        self.stats.failed += 1
+        self._set(i, _failed(self.failure_fitness, error))
+
+    def _set(self, i: int, result: EvaluationResult) -> None:
+        if self.results[i] is None:
+            self._left -= 1
+            self.stats.evaluations += 1
+        self.results[i] = result
