@@ -1,0 +1,124 @@
+nodes:
+- id: 1
+  type: INPUT
+  name: phase
+  inputs:
+  - {idx: 0, name: in1, type: SUM, bias: 0.0, default: 0.0}
+  outputs:
+  - {idx: 0, name: out1}
+- id: 2
+  type: INPUT
+  name: offset
+  inputs:
+  - {idx: 0, name: in1, type: SUM, bias: 0.0, default: 0.0}
+  outputs:
+  - {idx: 0, name: out1}
+- id: 3
+  type: INPUT
+  name: amplitude_1
+  inputs:
+  - {idx: 0, name: in1, type: SUM, bias: 0.0, default: 0.0}
+  outputs:
+  - {idx: 0, name: out1}
+- id: 4
+  type: INPUT
+  name: center_1
+  inputs:
+  - {idx: 0, name: in1, type: SUM, bias: 0.0, default: 0.0}
+  outputs:
+  - {idx: 0, name: out1}
+- id: 5
+  type: INPUT
+  name: width_left_1
+  inputs:
+  - {idx: 0, name: in1, type: SUM, bias: 0.0, default: 0.0}
+  outputs:
+  - {idx: 0, name: out1}
+- id: 6
+  type: INPUT
+  name: width_right_1
+  inputs:
+  - {idx: 0, name: in1, type: SUM, bias: 0.0, default: 0.0}
+  outputs:
+  - {idx: 0, name: out1}
+- id: 7
+  type: OUTPUT
+  name: value
+  inputs:
+  - {idx: 0, name: in1, type: SUM, bias: 0.0, default: 0.0}
+  outputs:
+  - {idx: 0, name: out1}
+- id: 8
+  type: MOD
+  name: k1_shift
+  inputs:
+  - {idx: 0, name: in1, type: SUM, bias: 0.5, default: 0.0}
+  - {idx: 1, name: in2, type: SUM, bias: 1.0, default: 0.0}
+  outputs:
+  - {idx: 0, name: out1}
+- id: 9
+  type: MOD
+  name: k1_wrapped
+  inputs:
+  - {idx: 0, name: in1, type: SUM, bias: 1.0, default: 0.0}
+  - {idx: 1, name: in2, type: SUM, bias: 1.0, default: 0.0}
+  outputs:
+  - {idx: 0, name: out1}
+- id: 10
+  type: ">0"
+  name: k1_width
+  inputs:
+  - {idx: 0, name: in1, type: SUM, bias: -0.5, default: 0.0}
+  - {idx: 1, name: in2, type: SUM, bias: 0.0, default: 0.0}
+  - {idx: 2, name: in3, type: SUM, bias: 0.0, default: 0.0}
+  outputs:
+  - {idx: 0, name: out1}
+- id: 11
+  type: POW
+  name: k1_square
+  inputs:
+  - {idx: 0, name: in1, type: SUM, bias: -0.5, default: 0.0}
+  - {idx: 1, name: in2, type: SUM, bias: 2.0, default: 0.0}
+  outputs:
+  - {idx: 0, name: out1}
+- id: 12
+  type: POW
+  name: k1_inv_var
+  inputs:
+  - {idx: 0, name: in1, type: SUM, bias: 0.0, default: 0.0}
+  - {idx: 1, name: in2, type: SUM, bias: -2.0, default: 0.0}
+  outputs:
+  - {idx: 0, name: out1}
+- id: 13
+  type: POW
+  name: k1_gauss
+  inputs:
+  - {idx: 0, name: in1, type: SUM, bias: 2.718281828459045, default: 0.0}
+  - {idx: 1, name: in2, type: PRODUCT, bias: -0.5, default: 0.0}
+  outputs:
+  - {idx: 0, name: out1}
+- id: 14
+  type: PIPE
+  name: k1_value
+  inputs:
+  - {idx: 0, name: in1, type: PRODUCT, bias: 1.0, default: 0.0}
+  outputs:
+  - {idx: 0, name: out1}
+edges:
+- {fromNodeId: 2, fromNodeOutputIdx: 0, toNodeId: 7, toNodeInputIdx: 0, weight: 1.0, ignore_for_sort: 0}
+- {fromNodeId: 1, fromNodeOutputIdx: 0, toNodeId: 8, toNodeInputIdx: 0, weight: 1.0, ignore_for_sort: 0}
+- {fromNodeId: 4, fromNodeOutputIdx: 0, toNodeId: 8, toNodeInputIdx: 0, weight: -1.0, ignore_for_sort: 0}
+- {fromNodeId: 8, fromNodeOutputIdx: 0, toNodeId: 9, toNodeInputIdx: 0, weight: 1.0, ignore_for_sort: 0}
+- {fromNodeId: 9, fromNodeOutputIdx: 0, toNodeId: 10, toNodeInputIdx: 0, weight: 1.0, ignore_for_sort: 0}
+- {fromNodeId: 6, fromNodeOutputIdx: 0, toNodeId: 10, toNodeInputIdx: 1, weight: 1.0, ignore_for_sort: 0}
+- {fromNodeId: 5, fromNodeOutputIdx: 0, toNodeId: 10, toNodeInputIdx: 2, weight: 1.0, ignore_for_sort: 0}
+- {fromNodeId: 9, fromNodeOutputIdx: 0, toNodeId: 11, toNodeInputIdx: 0, weight: 1.0, ignore_for_sort: 0}
+- {fromNodeId: 10, fromNodeOutputIdx: 0, toNodeId: 12, toNodeInputIdx: 0, weight: 1.0, ignore_for_sort: 0}
+- {fromNodeId: 11, fromNodeOutputIdx: 0, toNodeId: 13, toNodeInputIdx: 1, weight: 1.0, ignore_for_sort: 0}
+- {fromNodeId: 12, fromNodeOutputIdx: 0, toNodeId: 13, toNodeInputIdx: 1, weight: 1.0, ignore_for_sort: 0}
+- {fromNodeId: 3, fromNodeOutputIdx: 0, toNodeId: 14, toNodeInputIdx: 0, weight: 1.0, ignore_for_sort: 0}
+- {fromNodeId: 13, fromNodeOutputIdx: 0, toNodeId: 14, toNodeInputIdx: 0, weight: 1.0, ignore_for_sort: 0}
+- {fromNodeId: 14, fromNodeOutputIdx: 0, toNodeId: 7, toNodeInputIdx: 0, weight: 1.0, ignore_for_sort: 0}
+descriptions:
+  module: Gaussian joint pattern with 1 kernels (DESIGN.md section 4)
+  formula: value = offset + sum_n amplitude_n * G(wrap(phase - center_n))
