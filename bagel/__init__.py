@@ -1,5 +1,53 @@
-"""bagel: a BAGEL-compatible hierarchical dataflow graph engine."""
+"""bagel: a BAGEL-compatible hierarchical dataflow graph engine.
 
-from .errors import BagelError
+Load a graph file, step it, tune its parameters::
 
-__all__ = ["BagelError"]
+    import bagel
+    graph = bagel.load_graph("controller.yml")
+    ev = graph.compile()                      # or compile(batch=256) for a population
+    y = ev.step({"x": 1.0})                   # outputs in graph.output_names order
+
+Semantics are those of DFKI's c_bagel (DESIGN.md section 3); see ``docs/graph-format.md``.
+"""
+
+from .errors import BagelError, BagelWarning
+from .evaluator import Evaluator
+from .externs import ExternNode, register_extern, registered_externs, unregister_extern
+from .io import load_graph, save_graph
+from .model import Edge, Graph, InputPort, Node, OutputPort, ParameterSpec
+from .nodetypes import MERGE_TYPES, NODE_TYPES
+from .order import delay_edges, evaluation_order
+from .parameters import ParameterView
+from .validate import validate
+
+__all__ = [
+    "BagelError",
+    "BagelWarning",
+    "Edge",
+    "Evaluator",
+    "ExternNode",
+    "Graph",
+    "InputPort",
+    "MERGE_TYPES",
+    "NODE_TYPES",
+    "Node",
+    "OutputPort",
+    "ParameterSpec",
+    "ParameterView",
+    "delay_edges",
+    "evaluation_order",
+    "flatten",
+    "load_graph",
+    "register_extern",
+    "registered_externs",
+    "save_graph",
+    "unregister_extern",
+    "validate",
+]
+
+
+def flatten(graph: Graph) -> Graph:
+    """Inline every sub-graph (see :func:`bagel.flatten.flatten_graph`)."""
+    from .flatten import flatten_graph
+
+    return flatten_graph(graph)

@@ -1,0 +1,52 @@
+"""Loading c_bagel's own behaviours: both edge styles, delays, sub-graph instances."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import bagel
+
+BACKENDS = ["interpreter", "compiled"]
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+@pytest.mark.parametrize("name", ["square_sum_ids.yml", "square_sum_names.yml"])
+def test_square_sum_in_both_edge_styles(bagel_data, name, backend):
+    graph = bagel.load_graph(bagel_data / name)
+    ev = graph.compile(backend=backend)
+    np.testing.assert_allclose(ev.step([3.0, 5.0]), [34.0])
+    np.testing.assert_allclose(ev.step([-1.0, 2.0]), [5.0])
+
+
+def test_id_style_default_names(bagel_data):
+    graph = bagel.load_graph(bagel_data / "square_sum_ids.yml")
+    assert graph.input_names == ["node_2", "node_4"]
+    assert graph.output_names == ["node_14"]
+    # a listed port without a name gets c_bagel's numbered name
+    assert graph.node(8).inputs[0].name == "in_00000"
+    assert graph.node(8).outputs[0].name == "out1"
+
+
+def test_name_style_ids_count_from_one(bagel_data):
+    graph = bagel.load_graph(bagel_data / "square_sum_names.yml")
+    assert [n.id for n in graph.nodes] == [1, 2, 3, 4, 5]
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_self_loop_pipe_accumulates(bagel_data, backend):
+    ev = bagel.load_graph(bagel_data / "accumulator.yml").compile(backend=backend)
+    assert [ev.step([1.0])[0] for _ in range(4)] == [1.0, 2.0, 3.0, 4.0]
+    ev.reset()
+    assert ev.step([1.0])[0] == 1.0
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_subgraph_instances_have_own_state(bagel_data, backend):
+    graph = bagel.load_graph(bagel_data / "two_counters.yml")
+    assert graph.node_by_name("a").inputs[0].name == "u"
+    assert [p.name for p in graph.node_by_name("b").outputs] == ["total", "echo"]
+    ev = graph.compile(backend=backend)
+    out = [ev.step([1.0]).tolist() for _ in range(3)]
+    # a: plain accumulator of x; b: accumulates 2x + 0.5; b_echo passes 2x + 0.5 at once
+    assert out == [[1.0, 2.5, 2.5], [2.0, 5.0, 2.5], [3.0, 7.5, 2.5]]

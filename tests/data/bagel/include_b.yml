@@ -1,0 +1,2 @@
+nodes:
+- {id: 1, type: SUBGRAPH, name: a, subgraph_name: include_a.yml}
