@@ -34,6 +34,8 @@ __all__ = [
     "asymmetric_gaussian",
     "kernel",
     "pattern",
+    "simulate",
+    "max_joint_speed",
 ]
 
 #: The pulse module clips the duty into [DUTY_MIN, DUTY_MAX] so the slope never divides by 0.
@@ -204,3 +206,76 @@ def pattern(psi: np.ndarray | float, offset: float,
     for a, mu, sl, sr in kernels:
         q = q + kernel(psi, a, mu, sl, sr)
     return q
+
+
+def simulate(spec, n_steps: int, frequency: np.ndarray | float | None = None) -> dict:
+    """All signals of a controller over ``n_steps`` steps, from the formulas.
+
+    Parameters
+    ----------
+    spec : bagel.cpg.CPGSpec
+        The controller.
+    n_steps : int
+        Number of control steps.
+    frequency : float or array, shape (n_steps,), optional
+        Frequency per step (Hz); default the spec's. (For a graph with a ``frequency`` input
+        this is the spec's frequency plus the input.)
+
+    Returns
+    -------
+    signals : dict
+        ``time`` (n_steps,) in s (the end of each step), ``phase`` (n_steps,), and per leg in
+        spec order ``pulse``, ``leg_phase``, ``local_phase`` (n_steps, n_legs), ``joints``
+        (n_steps, n_joints) in rad, and ``joint_names``.
+    """
+    f = spec.frequency if frequency is None else frequency
+    phase = phase_sequence(f, spec.dt, n_steps)
+    n_legs = len(spec.legs)
+    out = {
+        "time": spec.dt * np.arange(1, n_steps + 1),
+        "phase": phase,
+        "pulse": np.empty((n_steps, n_legs)),
+        "leg_phase": np.empty((n_steps, n_legs)),
+        "local_phase": np.empty((n_steps, n_legs)),
+        "joint_names": [j.name for j in spec.joints],
+    }
+    joints = []
+    for i, leg in enumerate(spec.legs):
+        x = leg_phase(phase, leg.offset)
+        out["leg_phase"][:, i] = x
+        out["pulse"][:, i] = pulse(phase, leg.offset, leg.duty)
+        psi = local_phase(x, leg.duty)
+        out["local_phase"][:, i] = psi
+        for j in leg.joints:
+            joints.append(pattern(psi, j.offset, [
+                (k.amplitude, k.center, k.width_left, k.width_right) for k in j.kernels]))
+    out["joints"] = np.stack(joints, axis=1) if joints else np.empty((n_steps, 0))
+    return out
+
+
+def max_joint_speed(spec, n_samples: int = 4000) -> np.ndarray:
+    """Largest joint speed the pattern asks for, per joint (rad/s).
+
+    Computed on a fine grid of the global phase over one cycle, so it does not depend on the
+    control period.
+
+    Parameters
+    ----------
+    spec : bagel.cpg.CPGSpec
+        The controller.
+    n_samples : int
+        Grid points per cycle.
+
+    Returns
+    -------
+    speed : array, shape (n_joints,)
+    """
+    phi = np.arange(n_samples + 1) / n_samples
+    out = []
+    for leg in spec.legs:
+        psi = local_phase(leg_phase(phi, leg.offset), leg.duty)
+        for j in leg.joints:
+            q = pattern(psi, j.offset, [(k.amplitude, k.center, k.width_left, k.width_right)
+                                        for k in j.kernels])
+            out.append(np.max(np.abs(np.diff(q))) * n_samples * spec.frequency)
+    return np.array(out)

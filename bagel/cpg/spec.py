@@ -56,7 +56,7 @@ class Bound:
 
 #: Parameter kind -> bounds. The keys are the port names that carry the parameter.
 BOUNDS: dict[str, Bound] = {
-    "frequency": Bound(0.2, 3.0, "Hz", "gait frequency (cycles per second)"),
+    "frequency": Bound(0.2, 3.0, "Hz", "gait frequency"),
     "offset": Bound(0.0, 1.0, "cycles", "phase offset of a leg against the global phase"),
     "duty": Bound(0.05, 0.95, "fraction", "fraction of the cycle the leg's pulse is on"),
     "joint_offset": Bound(-math.pi / 2, math.pi / 2, "rad", "constant term of a joint pattern"),
