@@ -312,7 +312,7 @@ class BoundedScalingPolicy(UpperLevelPolicy):
         if isinstance(scaling, str) and scaling == "auto":
             if self.bounds is None:
                 raise BoleroError("scaling='auto' needs bounds")
-            scaling = Scaling(covariance=(self.bounds[:, 1] - self.bounds[:, 0]) ** 2 / 4.0)
+            scaling = Scaling(covariance=0.5 * (self.bounds[:, 1] - self.bounds[:, 0]))
         elif scaling is None or (isinstance(scaling, str) and scaling == "none"):
             scaling = NoScaling()
         elif isinstance(scaling, str):

@@ -1,0 +1,263 @@
+"""DMPBehavior, CartesianDMPBehavior and DMPSequence."""
+
+from __future__ import annotations
+
+import pickle
+
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose, assert_array_equal
+
+from bolero_core.errors import BoleroError
+from bolero_core.registry import make
+from bolero_core.representation import CartesianDMPBehavior, DMPBehavior, DMPSequence
+
+
+def run(behavior, x0):
+    """Closed loop with perfect tracking; returns the number of steps and all states."""
+    n = len(x0)
+    xva = np.zeros(3 * n)
+    xva[:n] = x0
+    rows = []
+    behavior.reset()
+    while behavior.can_step():
+        behavior.set_inputs(xva)
+        behavior.step()
+        behavior.get_outputs(xva)
+        rows.append(xva.copy())
+    return len(rows), np.asarray(rows)
+
+
+def minimum_jerk(x0, g, execution_time, dt):
+    """Minimum-jerk positions, shape (n_steps, n_task_dims)."""
+    tau = np.linspace(0.0, 1.0, int(round(execution_time / dt)) + 1)[:, np.newaxis]
+    return x0 + (g - x0) * (10 * tau**3 - 15 * tau**4 + 6 * tau**5)
+
+
+def test_dimensions_must_match():
+    with pytest.raises(BoleroError, match="must match"):
+        DMPBehavior().init(3, 6)
+    with pytest.raises(BoleroError, match="3 \\* n_task_dims"):
+        DMPBehavior().init(4, 4)
+
+
+@pytest.mark.parametrize(("execution_time", "dt", "n_steps"),
+                         [(1.0, 0.01, 101), (2.0, 0.01, 201), (0.853, 0.001, 854)])
+def test_number_of_steps(execution_time, dt, n_steps):
+    beh = DMPBehavior(execution_time, dt, n_features=10)
+    beh.init(3, 3)
+    assert run(beh, np.zeros(1))[0] == n_steps
+
+
+def test_default_dmp_stays_at_rest():
+    beh = DMPBehavior()
+    beh.init(3, 3)
+    _, states = run(beh, np.zeros(1))
+    assert_array_equal(states, np.zeros_like(states))
+
+
+@pytest.mark.parametrize("final_velocity", [False, True])
+def test_reaches_goal(final_velocity):
+    beh = DMPBehavior(final_velocity=final_velocity)
+    beh.init(6, 6)
+    x0, g = np.array([0.3, -0.2]), np.array([1.0, 2.0])
+    beh.set_meta_parameters(["x0", "g"], [x0, g])
+    n_steps, states = run(beh, x0)
+    assert_allclose(states[0, :2], x0)
+    assert_allclose(states[-1, :2], g, atol=2e-3)
+    assert_allclose(states[-1, 2:4], 0.0, atol=0.05)
+    # positions, velocities and accelerations are consistent with each other (the
+    # first interval is left out: the acceleration jumps at the start)
+    mean_velocity = 0.5 * (states[2:, 2:4] + states[1:-1, 2:4])
+    assert_allclose(np.diff(states[1:, :2], axis=0) / 0.01, mean_velocity, rtol=0.02, atol=0.02)
+    assert_allclose(np.diff(states[:, 2:4], axis=0) / 0.01, states[1:, 4:], atol=1e-9)
+
+
+def test_goal_velocity_needs_final_velocity_formulation():
+    beh = DMPBehavior()
+    beh.init(3, 3)
+    with pytest.raises(BoleroError, match="final_velocity=True"):
+        beh.set_meta_parameters(["gd"], [np.ones(1)])
+    beh = DMPBehavior(final_velocity=True)
+    beh.init(3, 3)
+    beh.set_meta_parameters(["gd"], [np.ones(1)])
+    _, states = run(beh, np.zeros(1))
+    assert_allclose(states[-1, :2], [0.0, 1.0], atol=0.01)
+
+
+def test_meta_parameters_before_init():
+    beh = DMPBehavior(final_velocity=True)
+    x0, g, gd = np.array([0.43]), np.array([-0.21]), np.array([0.12])
+    beh.set_meta_parameters(["x0", "g", "gd", "execution_time"], [x0, g, gd, 1.5])
+    beh.init(3, 3)
+    n_steps, states = run(beh, x0)
+    assert n_steps == 151
+    assert_allclose(states[-1, :2], [g[0], gd[0]], atol=2e-3)
+
+
+def test_unknown_meta_parameter_suggests_close_match():
+    beh = DMPBehavior()
+    beh.init(3, 3)
+    with pytest.raises(BoleroError, match="did you mean 'g'"):
+        beh.set_meta_parameters(["gg"], [np.ones(1)])
+
+
+def test_takes_start_from_first_input():
+    beh = DMPBehavior()
+    beh.init(3, 3)
+    beh.set_meta_parameters(["g"], [np.ones(1)])
+    _, states = run(beh, np.array([0.7]))
+    assert_allclose(states[0, 0], 0.7)
+    assert_allclose(beh.x0, [0.7])
+
+
+def test_steps_after_the_end_hold_position():
+    beh = DMPBehavior()
+    beh.init(3, 3)
+    beh.set_meta_parameters(["g"], [np.ones(1)])
+    _, states = run(beh, np.zeros(1))
+    xva = states[-1].copy()
+    beh.set_inputs(xva)
+    beh.step()
+    beh.get_outputs(xva)
+    assert xva[0] == states[-1, 0]
+    assert_array_equal(xva[1:], 0.0)
+
+
+def test_execution_time_scales_trajectory():
+    beh = DMPBehavior(n_features=10)
+    beh.init(3, 3)
+    beh.set_params(np.random.default_rng(0).normal(scale=100, size=10))
+    beh.set_meta_parameters(["x0", "g"], [np.zeros(1), np.ones(1)])
+    X1 = beh.trajectory()[0]
+    beh.set_meta_parameters(["execution_time"], [2.0])
+    X2 = beh.trajectory()[0]
+    assert len(X2) == 201
+    assert_allclose(X1, X2[::2], atol=5e-3)
+
+
+def test_params_round_trip_and_change_the_movement():
+    beh = DMPBehavior(n_features=20)
+    beh.init(6, 6)
+    assert beh.get_n_params() == 40
+    assert_array_equal(beh.get_params(), np.zeros(40))
+    params = np.random.default_rng(0).normal(scale=50, size=40)
+    beh.set_params(params)
+    assert_array_equal(beh.get_params(), params)
+    _, states = run(beh, np.zeros(2))
+    assert np.abs(states[:, :2]).max() > 0.01  # the forcing term moves it away from rest
+    with pytest.raises(BoleroError, match="shape \\(40,\\)"):
+        beh.set_params(np.zeros(3))
+
+
+@pytest.mark.parametrize("final_velocity", [False, True])
+@pytest.mark.parametrize("n_task_dims", [1, 2])
+def test_imitation_accuracy(final_velocity, n_task_dims):
+    x0, g = np.zeros(n_task_dims), np.linspace(1.0, -2.0, n_task_dims)
+    demo = minimum_jerk(x0, g, 1.0, 0.001)
+    beh = DMPBehavior(1.0, 0.001, 20, final_velocity=final_velocity)
+    beh.init(3 * n_task_dims, 3 * n_task_dims)
+    beh.imitate(demo.T[:, :, np.newaxis])  # BOLeRo's layout (n_task_dims, n_steps, n_demos)
+    X = beh.trajectory()[0]
+    assert X.shape == demo.shape
+    assert np.abs(X - demo).max() < 0.01  # 1 cm on a movement of up to 2 m
+    # imitating its own trajectory reproduces it
+    beh.imitate(X)
+    assert np.abs(beh.trajectory()[0] - X).max() < 0.01
+
+
+def test_imitation_needs_one_demonstration():
+    beh = DMPBehavior()
+    beh.init(3, 3)
+    with pytest.raises(BoleroError, match="one demonstration"):
+        beh.imitate(np.zeros((1, 101, 2)))
+
+
+@pytest.mark.parametrize("final_velocity", [False, True])
+def test_save_and_load_round_trip(tmp_path, final_velocity):
+    beh = DMPBehavior(execution_time=0.853, dt=0.002, n_features=10, final_velocity=final_velocity)
+    beh.init(6, 6)
+    beh.set_meta_parameters(["x0", "g"], [np.array([1.29, 0.0]), np.array([2.13, -1.0])])
+    beh.set_params(np.random.default_rng(0).normal(scale=1000.0, size=20))
+    expected = beh.trajectory()
+    beh.save(tmp_path / "dmp.yaml")
+    loaded = DMPBehavior.load(tmp_path / "dmp.yaml")
+    assert loaded.final_velocity == final_velocity
+    assert loaded.get_n_params() == 20
+    for a, b in zip(expected, loaded.trajectory(), strict=True):
+        assert_array_equal(a, b)
+    # the BOLeRo route: configuration_file + a separate meta-parameter file
+    beh.save_config(tmp_path / "config.yaml")
+    other = DMPBehavior(configuration_file=tmp_path / "dmp.yaml")
+    other.init(6, 6)
+    other.set_meta_parameters(["x0", "g"], [np.zeros(2), np.zeros(2)])
+    other.load_config(tmp_path / "config.yaml")
+    assert_array_equal(other.trajectory()[0], expected[0])
+
+
+def test_registered_seedless_and_picklable():
+    beh = make("dmp_behavior", n_features=5)
+    beh.init(6, 6)
+    beh.set_params(np.arange(10.0))
+    copy = pickle.loads(pickle.dumps(beh))
+    assert_array_equal(copy.trajectory()[0], beh.trajectory()[0])
+
+
+def test_cartesian_dmp_imitates_pose_trajectory(tmp_path):
+    T = np.linspace(0.0, 1.0, 101)
+    s = 10 * T**3 - 15 * T**4 + 6 * T**5
+    angle = 0.5 * np.pi * s
+    poses = np.column_stack((s, -s, 0.5 * s, np.cos(angle / 2), 0 * T, 0 * T, np.sin(angle / 2)))
+    beh = CartesianDMPBehavior(n_features=20)
+    beh.init(7, 7)
+    assert beh.get_n_params() == 120
+    beh.imitate(poses)
+    X = beh.trajectory()
+    assert X.shape == (101, 7)
+    assert np.abs(X[:, :3] - poses[:, :3]).max() < 0.03
+    assert np.abs(X[:, 3:] - poses[:, 3:]).max() < 0.01
+    assert_allclose(np.linalg.norm(X[:, 3:], axis=1), 1.0, atol=1e-9)
+    beh.save(tmp_path / "cart.yaml")
+    assert_array_equal(CartesianDMPBehavior.load(tmp_path / "cart.yaml").trajectory(), X)
+    with pytest.raises(BoleroError, match="7 inputs"):
+        CartesianDMPBehavior().init(6, 6)
+
+
+def test_cartesian_dmp_goal_pose():
+    beh = CartesianDMPBehavior()
+    beh.init(7, 7)
+    qg = np.array([np.cos(0.4), np.sin(0.4), 0.0, 0.0])
+    beh.set_meta_parameters(["x0", "g", "qg"], [np.zeros(3), np.ones(3), qg])
+    X = beh.trajectory()
+    assert_allclose(X[-1, :3], 1.0, atol=2e-3)
+    assert_allclose(X[-1, 3:], qg, atol=2e-3)
+
+
+def test_dmp_sequence_passes_subgoals_and_tunes_them():
+    seq = DMPSequence(n_dmps=3, execution_times=[0.5, 0.3, 0.7], n_features=10,
+                      subgoals=[[0, 0], [1, 0], [1, 1], [0, 1]])
+    seq.init(6, 6)
+    assert seq.get_n_params() == 3 * 20 + 2 * 2
+    X, Xd, _ = seq.trajectory()
+    assert len(X) == 151
+    assert_allclose(X[50], [1, 0], atol=1e-3)
+    assert_allclose(X[80], [1, 1], atol=1e-3)
+    assert_allclose(X[-1], [0, 1], atol=1e-3)
+    params = seq.get_params()
+    params[-2:] = [2.0, 2.0]  # second subgoal
+    seq.set_params(params)
+    assert_allclose(seq.trajectory()[0][80], [2, 2], atol=1e-3)
+    assert_array_equal(seq.get_params(), params)
+
+
+def test_dmp_sequence_goal_velocities():
+    seq = DMPSequence(n_dmps=2, execution_times=[0.5, 0.5], n_features=10,
+                      subgoals=[[0.0], [1.0], [0.0]], learn_goal_velocities=True)
+    seq.init(3, 3)
+    params = seq.get_params()
+    assert len(params) == 20 + 1 + 3
+    params[-2] = 1.0  # velocity at the intermediate subgoal
+    seq.set_params(params)
+    X, Xd, _ = seq.trajectory()
+    assert_allclose([X[50, 0], Xd[50, 0]], [1.0, 1.0], atol=0.01)
+    assert_allclose(X[-1], [0.0], atol=0.01)
