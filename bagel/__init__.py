@@ -51,3 +51,16 @@ def flatten(graph: Graph) -> Graph:
     from .flatten import flatten_graph
 
     return flatten_graph(graph)
+
+
+# Adapters, imported on first use: GraphBehavior needs bolero_core, which bagel alone does not.
+_LAZY = {"GraphBehavior": ".behavior", "GraphController": ".controller"}
+__all__ += list(_LAZY)
+
+
+def __getattr__(name: str):
+    if name in _LAZY:
+        import importlib
+
+        return getattr(importlib.import_module(_LAZY[name], __name__), name)
+    raise AttributeError(f"module 'bagel' has no attribute {name!r}")

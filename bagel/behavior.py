@@ -1,0 +1,185 @@
+"""Any BAGEL graph as a bolero_core :class:`~bolero_core.representation.BlackBoxBehavior`.
+
+The behaviour's parameter vector is the graph's parameter view (the declared, bounded
+parameters by default, or every weight, bias and default); its inputs and outputs are the
+graph's INPUT and OUTPUT nodes in file order. Importing this module needs bolero_core (part of
+pybolero); ``import bagel`` alone does not import it.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+
+from .errors import BagelError, did_you_mean
+from .io import load_graph
+from .model import Graph
+from .parameters import ParameterView
+
+try:
+    from bolero_core.representation import BlackBoxBehavior
+except ImportError as exc:  # pragma: no cover - pybolero always ships bolero_core
+    raise ImportError("bagel.GraphBehavior needs bolero_core: pip install pybolero") from exc
+
+__all__ = ["GraphBehavior", "PARAMETER_SETS"]
+
+#: Choices of the ``parameters`` argument.
+PARAMETER_SETS = ("declared", "all")
+
+
+class GraphBehavior(BlackBoxBehavior):
+    """A BAGEL graph as a black-box behaviour for BOLeRo's optimizers.
+
+    Parameters
+    ----------
+    graph : Graph or str or Path
+        The graph, or a graph file to load. A Graph is copied.
+    parameters : {"declared", "all"}
+        Which parameters form the vector: the ones in the graph's ``parameters:`` section
+        (with their bounds), or every weight, bias and default (unbounded where undeclared).
+    clip : bool
+        If true, :meth:`set_params` clips values into the bounds instead of raising.
+    backend : {"compiled", "interpreter"}
+        Evaluator back-end.
+    search_path : list of str, optional
+        Extra folders for sub-graph files when ``graph`` is a path.
+
+    Attributes
+    ----------
+    graph : Graph
+        The behaviour's own graph; :meth:`set_params` writes into it.
+    parameter_names : list of str
+        Names of the parameter vector's entries.
+    lower, upper : array, shape (n_params,)
+        Bounds of the parameters.
+    input_names, output_names : list of str
+        Graph inputs and outputs, in the order of :meth:`set_inputs` / :meth:`get_outputs`.
+    """
+
+    def __init__(self, graph: Graph | str | os.PathLike, parameters: str = "declared",
+                 clip: bool = False, backend: str = "compiled",
+                 search_path: list[str] | None = None) -> None:
+        if parameters not in PARAMETER_SETS:
+            raise BagelError(f"parameters must be one of {PARAMETER_SETS}, got {parameters!r}"
+                             f"{did_you_mean(parameters, PARAMETER_SETS)}")
+        if isinstance(graph, str | os.PathLike | Path):
+            graph = load_graph(graph, search_path=search_path)
+        elif isinstance(graph, Graph):
+            graph = graph.copy()
+        else:
+            raise BagelError(f"expected a Graph or a graph file, got {type(graph).__name__}")
+        self.graph = graph
+        self.parameters = parameters
+        self.clip = bool(clip)
+        self.backend = backend
+        self._build()
+
+    def _build(self) -> None:
+        view = ParameterView(self.graph, declared_only=self.parameters == "declared")
+        if self.parameters == "declared" and len(view) == 0:
+            raise BagelError("the graph declares no parameters (no 'parameters:' section); "
+                             "use parameters='all' to tune every weight, bias and default")
+        self._view = view
+        self.parameter_names = list(view.names)
+        self.lower, self.upper = view.lower.copy(), view.upper.copy()
+        self.input_names = self.graph.input_names
+        self.output_names = self.graph.output_names
+        self._ev = self.graph.compile(backend=self.backend, parameters=view)
+        self._inputs = np.zeros(len(self.input_names))
+        self._outputs = np.zeros(len(self.output_names))
+
+    # ---------------------------------------------------------------- pickling
+    def __getstate__(self) -> dict:
+        # The evaluator may hold generated code; rebuild it from the graph instead.
+        state = self.__dict__.copy()
+        for key in ("_ev", "_view"):
+            state.pop(key, None)
+        return state
+
+    def __setstate__(self, state: dict) -> None:
+        self.__dict__.update(state)
+        inputs, outputs = self._inputs, self._outputs
+        self._build()
+        self._inputs, self._outputs = inputs, outputs
+
+    # --------------------------------------------------------------- Behavior
+    def init(self, n_inputs: int, n_outputs: int) -> None:
+        """Check that the environment's sizes match the graph's inputs and outputs.
+
+        Raises
+        ------
+        BagelError
+            If ``n_inputs`` or ``n_outputs`` differs from the graph's.
+        """
+        if n_inputs != len(self.input_names) or n_outputs != len(self.output_names):
+            raise BagelError(f"the environment has {n_inputs} outputs and {n_outputs} inputs, "
+                             f"the graph {len(self.input_names)} inputs "
+                             f"({', '.join(self.input_names) or 'none'}) and "
+                             f"{len(self.output_names)} outputs")
+
+    def set_meta_parameters(self, keys: Sequence[str], meta_parameters: Sequence) -> None:
+        """Set graph parameters by name (any name of the full parameter view).
+
+        Parameters
+        ----------
+        keys : sequence of str
+            Parameter names, e.g. ``"phase.frequency.bias"``.
+        meta_parameters : sequence of float
+            Their values, checked against the declared bounds.
+        """
+        full = ParameterView(self.graph)
+        values = full.get()
+        for key, value in zip(keys, meta_parameters, strict=True):
+            values[full.index(key)] = float(value)
+        full.set(values)
+        self._ev.set_parameters(self._view.get())
+
+    def set_inputs(self, inputs: np.ndarray) -> None:
+        """Give the graph its next input values, shape (n_inputs,), in graph order."""
+        x = np.asarray(inputs, dtype=float).reshape(-1)
+        if x.shape != self._inputs.shape:
+            raise BagelError(f"expected inputs of shape {self._inputs.shape}, got {x.shape}")
+        self._inputs[:] = x
+
+    def step(self) -> None:
+        """Run one graph step on the last inputs."""
+        self._outputs = np.asarray(self._ev.step(self._inputs), dtype=float)
+
+    def get_outputs(self, outputs: np.ndarray) -> None:
+        """Write the last step's outputs, shape (n_outputs,), into ``outputs``."""
+        outputs[:] = self._outputs
+
+    # ------------------------------------------------------- BlackBoxBehavior
+    def get_n_params(self) -> int:
+        """Number of parameters."""
+        return len(self.parameter_names)
+
+    def get_params(self) -> np.ndarray:
+        """Current parameters, shape (n_params,)."""
+        return self._view.get()
+
+    def set_params(self, params: np.ndarray) -> None:
+        """Replace the parameters, shape (n_params,) (clipped if ``clip``, else checked).
+
+        Raises
+        ------
+        BagelError
+            Wrong shape, NaN, or (without ``clip``) a value outside its bounds.
+        """
+        p = np.asarray(params, dtype=float)
+        if p.shape != (self.get_n_params(),):
+            raise BagelError(f"expected parameters of shape ({self.get_n_params()},), "
+                             f"got {p.shape}")
+        if self.clip:
+            p = np.clip(p, self.lower, self.upper)
+        self._view.set(p)
+        self._ev.set_parameters(p)
+
+    def reset(self) -> None:
+        """Reset the graph's state (edge values 0, extern nodes reset) before an episode."""
+        self._ev.reset()
+        self._inputs[:] = 0.0
+        self._outputs = np.zeros(len(self.output_names))
