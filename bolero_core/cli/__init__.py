@@ -33,8 +33,8 @@ def main(argv: list[str] | None = None) -> None:
         if verbose:
             console.print_exception()
         if is_user_error(exc):
-            console.print(f"[red]error:[/red] {escape(str(exc))}", highlight=False)
+            console.print(f"[red]error:[/red] {escape(str(exc))}", highlight=False, soft_wrap=True)
             sys.exit(2)
         console.print(f"[red]internal error:[/red] {type(exc).__name__}: {escape(str(exc))}"
-                      " (run with --verbose for the traceback)", highlight=False)
+                      " (run with --verbose for the traceback)", highlight=False, soft_wrap=True)
         sys.exit(1)
