@@ -42,8 +42,8 @@ def test_reward_at_known_angles(flat):
 
 def test_reward_grows_with_velocity_until_target(flat):
     rewards = [throw(flat, v, np.pi / 4) for v in (3.0, 6.0, 9.0)]
-    assert rewards[0] == rewards[1] - 0.0 or rewards[0] < rewards[1]  # 3 m/s is clipped to 5
-    assert rewards[0] == pytest.approx(-(10.0 - 25.0 / 9.8) - 0.5)
+    assert rewards[0] < rewards[1]
+    assert rewards[0] == pytest.approx(-(10.0 - 25.0 / 9.8) - 0.5)  # 3 m/s is clipped to 5
     assert rewards[1] < rewards[2] < flat.get_maximum_feedback()
     # the best throw hits the target: only the velocity penalty remains
     assert flat.get_maximum_feedback() == pytest.approx(-0.1 * np.sqrt(98.0), abs=1e-3)
