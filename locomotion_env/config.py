@@ -1,0 +1,350 @@
+"""Configuration of the locomotion environment, mirroring the paper's Listing 2.
+
+=====================  ===============  ==================================================
+key                    default          meaning (MuJoCo mapping)
+=====================  ===============  ==================================================
+MaxTime                30000            episode length in ms of simulated time
+EvaluationCountdown    1000             ms at the start that are not scored
+FeetNodeNames          fl/fr/rl/rr      names of the foot geoms (``{leg}_foot``); entries
+                       ``_foot``        may be strings or ``{name: ...}`` as in Listing 2
+RobotScene             easy4.xml        robot MJCF file (its ``<option>`` is kept, except
+                                        the timestep, which ``PhysicsTimestep`` sets)
+GroundScene            ground.xml       ground MJCF attached to the robot's world; ``null``
+                                        when RobotScene already contains the ground
+EvaluationNodeName     torso            body whose pose and velocity are scored; the name
+                                        of its free joint (``root`` in Listing 2) also works
+FootPosZ               null             ``null``: a foot is on the ground while MuJoCo
+                                        reports a contact with it; a number (m): while the
+                                        foot centre is below this height
+ControlPeriod          10               ms between two controller steps
+PhysicsTimestep        2                ms per MuJoCo step; ControlPeriod must be a whole
+                                        multiple of it
+StartPoseNoise         0.0              standard deviation (rad) of Gaussian noise added to
+                                        the joint angles of the start pose, drawn from the
+                                        evaluation's seed; 0 means the seed changes nothing
+=====================  ===============  ==================================================
+
+``ContactSensorID`` and ``SupportNodeName`` (MARS details in Listing 2) are accepted
+and ignored. Relative file names are looked up next to the configuration file, then
+in the current folder, then in the shipped ``robots/`` folder.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import asdict, dataclass, field, fields
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from .errors import EnvConfigError, close_matches
+
+__all__ = ["EnvConfig", "load_env_config", "resolve_scene_path", "CONFIG_KEYS"]
+
+_DEFAULT_FEET = ("fl_foot", "fr_foot", "rl_foot", "rr_foot")
+
+# CamelCase key of a config file -> field name of EnvConfig
+CONFIG_KEYS = {
+    "MaxTime": "max_time_ms",
+    "EvaluationCountdown": "countdown_ms",
+    "FeetNodeNames": "feet",
+    "RobotScene": "robot_scene",
+    "GroundScene": "ground_scene",
+    "EvaluationNodeName": "evaluation_body",
+    "FootPosZ": "foot_pos_z",
+    "ControlPeriod": "control_period_ms",
+    "PhysicsTimestep": "timestep_ms",
+    "StartPoseNoise": "start_pose_noise",
+}
+_IGNORED_KEYS = ("ContactSensorID", "SupportNodeName")
+
+
+@dataclass(frozen=True)
+class EnvConfig:
+    """Validated settings of one locomotion benchmark (see the module docstring).
+
+    Attributes
+    ----------
+    max_time_ms : float
+        Episode length (ms).
+    countdown_ms : float
+        Unscored time at the start (ms).
+    feet : tuple of str
+        Foot geom names.
+    robot_scene, ground_scene : str or None
+        MJCF file names (``ground_scene`` may be None).
+    evaluation_body : str
+        Body (or its free joint) that is scored.
+    foot_pos_z : float or None
+        Height threshold (m) for "foot on the ground", None for MuJoCo contacts.
+    control_period_ms, timestep_ms : float
+        Controller period and physics step (ms).
+    start_pose_noise : float
+        Standard deviation of the start-pose joint noise (rad).
+    base_dir : str or None
+        Folder that relative file names are looked up in first.
+    """
+
+    max_time_ms: float = 30000.0
+    countdown_ms: float = 1000.0
+    feet: tuple[str, ...] = _DEFAULT_FEET
+    robot_scene: str = "easy4.xml"
+    ground_scene: str | None = "ground.xml"
+    evaluation_body: str = "torso"
+    foot_pos_z: float | None = None
+    control_period_ms: float = 10.0
+    timestep_ms: float = 2.0
+    start_pose_noise: float = 0.0
+    base_dir: str | None = field(default=None, compare=True)
+
+    def __post_init__(self) -> None:
+        _validate(self, where=lambda key: "")
+
+    # ---- derived sizes -------------------------------------------------------------
+    @property
+    def timestep(self) -> float:
+        """Physics step (s)."""
+        return self.timestep_ms / 1000.0
+
+    @property
+    def control_period(self) -> float:
+        """Controller period (s)."""
+        return self.control_period_ms / 1000.0
+
+    @property
+    def n_substeps(self) -> int:
+        """Physics steps per control step."""
+        return int(round(self.control_period_ms / self.timestep_ms))
+
+    @property
+    def n_control_steps(self) -> int:
+        """Control steps per episode."""
+        return int(math.ceil(self.max_time_ms / self.control_period_ms - 1e-9))
+
+    @property
+    def n_steps(self) -> int:
+        """Physics steps per episode."""
+        return self.n_control_steps * self.n_substeps
+
+    @property
+    def countdown_steps(self) -> int:
+        """Physics steps that are not scored."""
+        return int(round(self.countdown_ms / self.timestep_ms))
+
+    # ---- conversion ----------------------------------------------------------------
+    @classmethod
+    def from_mapping(
+        cls,
+        values: Mapping[str, Any] | None,
+        *,
+        source: str | None = None,
+        lines: Mapping[str, int] | None = None,
+        base_dir: str | None = None,
+    ) -> EnvConfig:
+        """Build a configuration from CamelCase keys (as in a config file).
+
+        Parameters
+        ----------
+        values : mapping or None
+            Keys of the table in the module docstring; missing keys get defaults.
+        source : str, optional
+            File the values come from (named in errors).
+        lines : mapping of str to int, optional
+            1-based line of each key in ``source``.
+        base_dir : str, optional
+            Folder for relative file names (default: the folder of ``source``).
+
+        Raises
+        ------
+        EnvConfigError
+            For an unknown key or a bad value, naming the file, line and key.
+        """
+        values = {} if values is None else values
+        if not isinstance(values, Mapping):
+            raise EnvConfigError(f"{_prefix(source, None)}expected a mapping of configuration keys, "
+                                 f"got {type(values).__name__}")
+        lines = lines or {}
+
+        def where(key: str) -> str:
+            return _prefix(source, lines.get(key))
+
+        kwargs: dict[str, Any] = {}
+        for key, value in values.items():
+            if key in _IGNORED_KEYS or key == "type":
+                continue
+            if key not in CONFIG_KEYS:
+                raise EnvConfigError(f"{where(key)}unknown environment key {key!r}"
+                                     f"{close_matches(str(key), list(CONFIG_KEYS) + list(_IGNORED_KEYS))}")
+            name = CONFIG_KEYS[key]
+            if name == "feet":
+                value = _parse_feet(value, where(key))
+            kwargs[name] = value
+        if base_dir is None and source is not None:
+            base_dir = str(Path(source).resolve().parent)
+        kwargs["base_dir"] = base_dir
+        obj = object.__new__(cls)
+        for f in fields(cls):
+            object.__setattr__(obj, f.name, kwargs.get(f.name, f.default))
+        _validate(obj, where=lambda name: where(_KEY_OF[name]))
+        return obj
+
+    def to_mapping(self) -> dict[str, Any]:
+        """The configuration as CamelCase keys (``base_dir`` left out)."""
+        d = asdict(self)
+        out = {key: d[name] for key, name in CONFIG_KEYS.items()}
+        out["FeetNodeNames"] = list(out["FeetNodeNames"])
+        return out
+
+    def replace(self, **changes: Any) -> EnvConfig:
+        """Copy with CamelCase keys or field names changed (validated)."""
+        values = self.to_mapping()
+        for key, value in changes.items():
+            key = _KEY_OF.get(key, key)
+            values[key] = value
+        return EnvConfig.from_mapping(values, base_dir=self.base_dir)
+
+
+_KEY_OF = {name: key for key, name in CONFIG_KEYS.items()}
+
+
+def _prefix(source: str | None, line: int | None) -> str:
+    if source is None:
+        return ""
+    return f"{source}, line {line}: " if line else f"{source}: "
+
+
+def _parse_feet(value: Any, where: str) -> tuple[str, ...]:
+    if isinstance(value, str) or not isinstance(value, list | tuple):
+        raise EnvConfigError(f"{where}FeetNodeNames: expected a list of foot geom names, got {value!r}")
+    names = []
+    for item in value:
+        if isinstance(item, Mapping):
+            extra = set(item) - {"name"}
+            if "name" not in item or extra:
+                raise EnvConfigError(f"{where}FeetNodeNames: an entry must be a name or "
+                                     f"{{name: ...}}, got {dict(item)!r}")
+            item = item["name"]
+        if not isinstance(item, str) or not item:
+            raise EnvConfigError(f"{where}FeetNodeNames: expected geom names, got {item!r}")
+        names.append(item)
+    return tuple(names)
+
+
+def _number(cfg: EnvConfig, name: str, where, *, positive: bool = False, allow_none: bool = False):
+    value = getattr(cfg, name)
+    if value is None and allow_none:
+        return
+    if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
+        raise EnvConfigError(f"{where(name)}{_KEY_OF[name]}: expected a number, got {value!r}")
+    if positive and value <= 0:
+        raise EnvConfigError(f"{where(name)}{_KEY_OF[name]}: must be positive, got {value!r}")
+    object.__setattr__(cfg, name, float(value))
+
+
+def _validate(cfg: EnvConfig, where) -> None:
+    for name in ("max_time_ms", "control_period_ms", "timestep_ms"):
+        _number(cfg, name, where, positive=True)
+    _number(cfg, "countdown_ms", where)
+    _number(cfg, "start_pose_noise", where)
+    _number(cfg, "foot_pos_z", where, allow_none=True)
+    if cfg.countdown_ms < 0 or cfg.countdown_ms >= cfg.max_time_ms:
+        raise EnvConfigError(f"{where('countdown_ms')}EvaluationCountdown: must be in [0, MaxTime), "
+                             f"got {cfg.countdown_ms:g} with MaxTime {cfg.max_time_ms:g}")
+    if cfg.start_pose_noise < 0:
+        raise EnvConfigError(f"{where('start_pose_noise')}StartPoseNoise: must be >= 0, "
+                             f"got {cfg.start_pose_noise:g}")
+    ratio = cfg.control_period_ms / cfg.timestep_ms
+    if ratio < 1 - 1e-9 or abs(ratio - round(ratio)) > 1e-9:
+        raise EnvConfigError(f"{where('control_period_ms')}ControlPeriod: must be a whole multiple of "
+                             f"PhysicsTimestep ({cfg.timestep_ms:g} ms), got {cfg.control_period_ms:g} ms")
+    countdown = cfg.countdown_ms / cfg.timestep_ms
+    if abs(countdown - round(countdown)) > 1e-9:
+        raise EnvConfigError(f"{where('countdown_ms')}EvaluationCountdown: must be a whole multiple of "
+                             f"PhysicsTimestep ({cfg.timestep_ms:g} ms), got {cfg.countdown_ms:g} ms")
+    feet = cfg.feet
+    if isinstance(feet, list):
+        feet = tuple(feet)
+        object.__setattr__(cfg, "feet", feet)
+    if not isinstance(feet, tuple) or not feet or not all(isinstance(f, str) and f for f in feet):
+        raise EnvConfigError(f"{where('feet')}FeetNodeNames: expected a non-empty list of geom names, "
+                             f"got {feet!r}")
+    if len(set(feet)) != len(feet):
+        raise EnvConfigError(f"{where('feet')}FeetNodeNames: names repeat in {list(feet)!r}")
+    for name, allow_none in (("robot_scene", False), ("ground_scene", True), ("evaluation_body", False)):
+        value = getattr(cfg, name)
+        if value is None and allow_none:
+            continue
+        if isinstance(value, Path):
+            value = str(value)
+            object.__setattr__(cfg, name, value)
+        if not isinstance(value, str) or not value:
+            raise EnvConfigError(f"{where(name)}{_KEY_OF[name]}: expected a non-empty string, got {value!r}")
+
+
+def load_env_config(path: str | Path) -> EnvConfig:
+    """Read an environment configuration from a YAML file.
+
+    The file holds the keys of the module docstring, either at the top level or under
+    an ``Environment:`` section (a whole BOLeRo configuration as in Listing 2).
+
+    Raises
+    ------
+    EnvConfigError
+        For a YAML syntax error, an unknown key or a bad value (file, line and key named).
+    """
+    path = Path(path)
+    text = path.read_text(encoding="utf-8")
+    try:
+        root = yaml.compose(text, Loader=yaml.SafeLoader)
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        line = f", line {mark.line + 1}" if mark is not None else ""
+        problem = getattr(exc, "problem", None) or str(exc)
+        raise EnvConfigError(f"{path}{line}: invalid YAML: {problem}") from None
+    if data is None:
+        return EnvConfig.from_mapping({}, source=str(path))
+    if not isinstance(data, dict) or not isinstance(root, yaml.MappingNode):
+        raise EnvConfigError(f"{path}: expected a mapping of environment keys")
+    lines = {str(k.value): k.start_mark.line + 1 for k, _ in root.value}
+    if "Environment" in data:
+        section = data["Environment"]
+        node = next(v for k, v in root.value if k.value == "Environment")
+        if not isinstance(section, dict) or not isinstance(node, yaml.MappingNode):
+            raise EnvConfigError(f"{path}, line {lines['Environment']}: Environment: expected a mapping")
+        data = section
+        lines = {str(k.value): k.start_mark.line + 1 for k, _ in node.value}
+    return EnvConfig.from_mapping(data, source=str(path), lines=lines)
+
+
+def resolve_scene_path(name: str, config: EnvConfig, key: str) -> Path:
+    """Find the MJCF file ``name`` of configuration key ``key``.
+
+    Looks at an absolute path, then next to the configuration file, then in the
+    current folder, then in the shipped robots folder.
+
+    Raises
+    ------
+    EnvConfigError
+        If the file is not found (naming the key and the folders searched).
+    """
+    from bolero_data import robots_dir
+
+    candidate = Path(name).expanduser()
+    tried = []
+    if candidate.is_absolute():
+        tried.append(candidate)
+    else:
+        if config.base_dir:
+            tried.append(Path(config.base_dir) / candidate)
+        tried.append(Path.cwd() / candidate)
+        tried.append(robots_dir() / candidate)
+    for path in tried:
+        if path.is_file():
+            return path.resolve()
+    shipped = sorted(p.name for p in robots_dir().glob("*.xml"))
+    raise EnvConfigError(f"{key}: robot file {name!r} not found (looked in "
+                         f"{', '.join(str(p.parent) for p in tried)})"
+                         f"{close_matches(candidate.name, shipped)}")

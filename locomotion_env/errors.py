@@ -1,0 +1,43 @@
+"""Exception hierarchy of locomotion_env (DESIGN.md section 11, habit 1).
+
+Every error caused by bad user input (a configuration, a robot file, a controller
+that does not fit the robot) derives from :class:`LocomotionError`, a ``ValueError``,
+so that the ``bolero`` command line prints it as one line and exits with status 2.
+"""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Iterable
+
+__all__ = [
+    "LocomotionError",
+    "EnvConfigError",
+    "RobotModelError",
+    "ControllerError",
+    "close_matches",
+]
+
+
+class LocomotionError(ValueError):
+    """Root of the errors that locomotion_env raises on bad input."""
+
+
+class EnvConfigError(LocomotionError):
+    """A configuration key or value is wrong; the message names the key (and file and line)."""
+
+
+class RobotModelError(LocomotionError):
+    """A robot or ground MJCF file cannot be loaded or does not fit the environment."""
+
+
+class ControllerError(LocomotionError):
+    """A controller does not fit the robot (unknown output or input names, wrong shapes)."""
+
+
+def close_matches(word: str, candidates: Iterable[str]) -> str:
+    """Return a " (did you mean ...?)" hint for a misspelt name, or an empty string."""
+    matches = difflib.get_close_matches(word, list(candidates), n=3, cutoff=0.6)
+    if not matches:
+        return ""
+    return " (did you mean " + ", ".join(repr(m) for m in matches) + "?)"

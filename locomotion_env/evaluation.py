@@ -1,0 +1,320 @@
+"""Scoring controllers: one at a time (:func:`evaluate`) or in batches (:class:`LocomotionTask`).
+
+Open-loop controllers (graphs without sensor inputs, :class:`~locomotion_env.OpenLoop`)
+are turned into control sequences and simulated with threaded ``mujoco.rollout``;
+closed-loop controllers are stepped. Both paths give the same fitness for the same
+controller. No exception escapes an evaluation once it has started: a diverging
+simulation, an invalid action or a controller that raises gives a failed result with
+:data:`~locomotion_env.fitness.FAILURE_FITNESS`. Errors in setting up (a bad
+configuration or robot file, a graph output that names no actuator) are raised.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from bolero_core.evaluation import EvaluationResult
+
+from .config import EnvConfig, load_env_config
+from .controllers import BoundController, bind_controller, is_graph, load_graph
+from .errors import ControllerError, LocomotionError
+from .fitness import EpisodeMetrics
+from .robot import RobotModel, load_robot
+from .simulation import Outcome, RolloutRunner, StepSimulator
+
+__all__ = ["evaluate", "LocomotionTask", "as_config", "run_episode", "failed_metrics"]
+
+
+def as_config(config: EnvConfig | Mapping[str, Any] | str | Path | None) -> EnvConfig:
+    """Accept an EnvConfig, a mapping of CamelCase keys, a YAML file path or None (defaults)."""
+    if config is None:
+        return EnvConfig()
+    if isinstance(config, EnvConfig):
+        return config
+    if isinstance(config, str | Path):
+        return load_env_config(config)
+    if isinstance(config, Mapping):
+        return EnvConfig.from_mapping(config)
+    raise LocomotionError(f"config must be an EnvConfig, a mapping or a YAML path, "
+                          f"got {type(config).__name__}")
+
+
+def failed_metrics(reason: str) -> EpisodeMetrics:
+    """Metrics of an evaluation that could not run at all."""
+    nan = math.nan
+    return EpisodeMetrics(p_x=nan, theta=nan, rho=nan, sigma_theta=nan, sigma_rho=nan,
+                          sigma_alpha=nan, sigma_beta=nan, sigma_vx=nan, sigma_pz=nan,
+                          slip_percent=nan, failed=True, failures=1, failure=reason)
+
+
+_RUNNERS: dict[int, RolloutRunner] = {}
+
+
+def _serial_runner(robot: RobotModel) -> RolloutRunner:
+    runner = _RUNNERS.get(id(robot))
+    if runner is None or runner.robot is not robot:
+        runner = RolloutRunner(robot, nthread=0)
+        _RUNNERS[id(robot)] = runner
+    return runner
+
+
+def _step_episode(bound: BoundController, robot: RobotModel, seed: int | None,
+                  record_states: bool = False) -> Outcome:
+    sim = StepSimulator(robot, record_states=record_states)
+    sim.reset(seed)
+    try:
+        bound.reset()
+    except Exception as exc:  # noqa: BLE001
+        sim.fail(f"{bound.name} raised {type(exc).__name__} in reset: {exc}")
+        return sim.outcome()
+    obs = sim.observe()
+    while not sim.done:
+        try:
+            targets = bound.act(sim.time, obs)
+        except Exception as exc:  # noqa: BLE001 - the controller's fault fails the evaluation
+            sim.fail(f"{bound.name} raised {type(exc).__name__}: {exc}")
+            break
+        sim.step(targets)
+        obs = sim.observe()
+    return sim.outcome()
+
+
+def run_episode(controller: Any, robot: RobotModel, seed: int | None = None, *,
+                path: str = "auto", record_states: bool = False) -> Outcome:
+    """Simulate one episode of ``controller`` and return its :class:`Outcome`.
+
+    Parameters
+    ----------
+    controller : any accepted controller (see :mod:`locomotion_env.controllers`)
+    robot : RobotModel
+    seed : int, optional
+        Seed of the start-pose noise (unused while ``StartPoseNoise`` is 0).
+    path : {"auto", "step", "rollout"}
+        Simulation path; "auto" takes the rollout path for open-loop controllers.
+    record_states : bool
+        Keep every physics step's state (for replays).
+    """
+    if path not in ("auto", "step", "rollout"):
+        raise LocomotionError(f"path must be 'auto', 'step' or 'rollout', got {path!r}")
+    bound = bind_controller(controller, robot)
+    if path == "rollout" and not bound.open_loop:
+        raise ControllerError(f"{bound.name} is closed-loop; it cannot take the rollout path")
+    if path == "step" or (path == "auto" and not bound.open_loop):
+        return _step_episode(bound, robot, seed, record_states)
+    cfg = robot.config
+    controls, end, reason = bound.sequence(cfg.n_control_steps, cfg.control_period)
+    start = robot.start_state(seed)[None]
+    return _serial_runner(robot).run(controls[None], start, np.array([end]), [reason],
+                                     record_states=record_states)[0]
+
+
+def evaluate(behavior_or_graph: Any, config: EnvConfig | Mapping | str | Path | None = None,
+             seed: int | None = None, *, path: str = "auto") -> tuple[float, EpisodeMetrics]:
+    """Score a controller with the paper's fitness.
+
+    Parameters
+    ----------
+    behavior_or_graph : graph, graph path, Behavior, OpenLoop or callable
+        The controller (see :mod:`locomotion_env.controllers`).
+    config : EnvConfig, mapping, YAML path or None
+        Environment configuration (defaults: the EASY4-like robot, 30 s).
+    seed : int, optional
+        Start-pose noise seed (unused while ``StartPoseNoise`` is 0).
+    path : {"auto", "step", "rollout"}
+        Simulation path.
+
+    Returns
+    -------
+    fitness : float
+        The paper's fitness (cost, minimised).
+    metrics : EpisodeMetrics
+        Every term.
+
+    Raises
+    ------
+    LocomotionError
+        For a bad configuration, robot file or controller binding.
+    """
+    robot = load_robot(as_config(config))
+    bound = bind_controller(behavior_or_graph, robot)
+    try:
+        metrics = run_episode(bound, robot, seed, path=path).metrics(robot)
+    except LocomotionError:
+        raise
+    except Exception as exc:  # noqa: BLE001 - no exception escapes an evaluation
+        metrics = failed_metrics(f"evaluation raised {type(exc).__name__}: {exc}")
+    return metrics.fitness, metrics
+
+
+def _result(metrics: EpisodeMetrics) -> EvaluationResult:
+    return EvaluationResult(fitness=metrics.fitness, metrics=metrics.as_dict(),
+                            failed=metrics.failed, error=metrics.failure)
+
+
+class LocomotionTask:
+    """A picklable evaluation task for bolero_core's batch :class:`~bolero_core.evaluation.Evaluator`.
+
+    ``task(candidate, seed)`` scores one controller; :meth:`evaluate_batch` scores many,
+    the open-loop ones together on threaded ``mujoco.rollout``. The MuJoCo model is
+    loaded lazily, once per process, and is not pickled.
+
+    Parameters
+    ----------
+    config : EnvConfig, mapping, YAML path or None
+        Environment configuration.
+    nthread : int, optional
+        Rollout threads for batches (default: the number of CPUs).
+    """
+
+    def __init__(self, config: EnvConfig | Mapping | str | Path | None = None,
+                 nthread: int | None = None) -> None:
+        self.config = as_config(config)
+        self.nthread = nthread
+        self._robot: RobotModel | None = None
+        self._runner: RolloutRunner | None = None
+
+    def __getstate__(self) -> dict:
+        return {"config": self.config, "nthread": self.nthread}
+
+    def __setstate__(self, state: dict) -> None:
+        self.__init__(state["config"], state["nthread"])
+
+    @property
+    def robot(self) -> RobotModel:
+        """The model of this process (loaded on first use)."""
+        if self._robot is None:
+            self._robot = load_robot(self.config)
+        return self._robot
+
+    def _batch_runner(self) -> RolloutRunner:
+        if self._runner is None:
+            self._runner = RolloutRunner(self.robot, self.nthread)
+        return self._runner
+
+    def close(self) -> None:
+        """Stop the rollout threads."""
+        if self._runner is not None:
+            self._runner.close()
+            self._runner = None
+
+    def __call__(self, candidate: Any, seed: int) -> EvaluationResult:
+        """Score one controller; never raises for a bad candidate (a failed result instead)."""
+        return self.evaluate_batch([candidate], [seed])[0]
+
+    def evaluate_batch(self, candidates: Sequence[Any], seeds: Sequence[int]) -> list[EvaluationResult]:
+        """Score controllers, results in input order.
+
+        Open-loop candidates are simulated together with threaded ``mujoco.rollout``;
+        closed-loop ones are stepped one after another.
+        """
+        if len(candidates) != len(seeds):
+            raise ValueError(f"got {len(candidates)} candidates but {len(seeds)} seeds")
+        robot = self.robot
+        cfg = robot.config
+        results: list[EvaluationResult | None] = [None] * len(candidates)
+        batch = []
+        for i, (candidate, seed) in enumerate(zip(candidates, seeds, strict=True)):
+            try:
+                bound = bind_controller(candidate, robot)
+                if bound.open_loop:
+                    controls, end, reason = bound.sequence(cfg.n_control_steps, cfg.control_period)
+                    batch.append((i, controls, end, reason, robot.start_state(int(seed))))
+                else:
+                    results[i] = _result(_step_episode(bound, robot, int(seed)).metrics(robot))
+            except Exception as exc:  # noqa: BLE001 - no exception escapes an evaluation
+                results[i] = _result(failed_metrics(f"{type(exc).__name__}: {exc}"))
+        if batch:
+            self._run_open_loop(batch, results)
+        return results  # type: ignore[return-value]
+
+    def _run_open_loop(self, batch, results) -> None:
+        robot = self.robot
+        try:
+            outcomes = self._batch_runner().run(
+                np.stack([b[1] for b in batch]), np.stack([b[4] for b in batch]),
+                np.array([b[2] for b in batch]), [b[3] for b in batch])
+        except Exception as exc:  # noqa: BLE001
+            for b in batch:
+                results[b[0]] = _result(failed_metrics(f"rollout raised {type(exc).__name__}: {exc}"))
+            return
+        for b, outcome in zip(batch, outcomes, strict=True):
+            results[b[0]] = _result(outcome.metrics(robot))
+
+    def evaluate_parameters(self, graph: Any, params: np.ndarray,
+                            seeds: Sequence[int]) -> list[EvaluationResult]:
+        """Score a population of same-structure graphs given by one graph and parameter rows.
+
+        Uses ``graph.compile(batch=N)`` and ``ev.set_parameters(params)``: the graph is
+        stepped once per control step for the whole population.
+
+        Parameters
+        ----------
+        graph : bagel.Graph or path
+            The common structure.
+        params : array, shape (N, n_params)
+            One parameter vector per individual.
+        seeds : sequence of int, length N
+        """
+        if isinstance(graph, str | Path):
+            graph = load_graph(graph)
+        if not is_graph(graph):
+            raise ControllerError(f"evaluate_parameters needs a BAGEL graph, got {type(graph).__name__}")
+        params = np.atleast_2d(np.asarray(params, dtype=float))
+        n = params.shape[0]
+        if len(seeds) != n:
+            raise ValueError(f"got {n} parameter rows but {len(seeds)} seeds")
+        robot = self.robot
+        cfg = robot.config
+        probe = bind_controller(graph, robot)  # checks the names once
+        ev = graph.compile(batch=n)
+        ev.set_parameters(params)
+        ev.reset()
+        in_idx, out_idx = probe.in_idx, probe.out_idx
+        if probe.open_loop:
+            controls = np.zeros((n, cfg.n_control_steps, robot.n_act))
+            x = np.zeros((n, len(in_idx)))
+            ends = np.full(n, cfg.n_control_steps)
+            reasons = [""] * n
+            for k in range(cfg.n_control_steps):
+                if probe.uses_time:
+                    x[:] = k * cfg.control_period
+                y = np.asarray(ev.step(x), dtype=float).reshape(n, len(out_idx))
+                controls[:, k, out_idx] = y
+            for i in range(n):
+                bad = ~np.isfinite(controls[i]).all(axis=1)
+                if bad.any():
+                    ends[i] = int(np.argmax(bad))
+                    reasons[i] = f"invalid action (non-finite) at t = {ends[i] * cfg.control_period:.3f} s"
+            batch = [(i, controls[i], ends[i], reasons[i], robot.start_state(int(seeds[i])))
+                     for i in range(n)]
+            results: list[EvaluationResult | None] = [None] * n
+            self._run_open_loop(batch, results)
+            return results  # type: ignore[return-value]
+        return self._closed_loop_population(ev, in_idx, out_idx, seeds)
+
+    def _closed_loop_population(self, ev, in_idx, out_idx, seeds) -> list[EvaluationResult]:
+        robot = self.robot
+        n = len(seeds)
+        sims = [StepSimulator(robot) for _ in range(n)]
+        for sim, seed in zip(sims, seeds, strict=True):
+            sim.reset(int(seed))
+        obs = np.stack([s.observe().copy() for s in sims])
+        targets = np.zeros((n, robot.n_act))
+        while not all(s.done for s in sims):
+            try:
+                y = np.asarray(ev.step(obs[:, in_idx]), dtype=float).reshape(n, len(out_idx))
+            except Exception as exc:  # noqa: BLE001
+                for s in sims:
+                    s.fail(f"graph raised {type(exc).__name__}: {exc}")
+                break
+            targets[:, out_idx] = y
+            for i, sim in enumerate(sims):
+                if not sim.done:
+                    sim.step(targets[i])
+                    sim.observe(obs[i])
+        return [_result(s.outcome().metrics(robot)) for s in sims]

@@ -1,0 +1,369 @@
+"""Simulating episodes: the step path (closed loop) and the batched rollout path (open loop).
+
+Both paths run MuJoCo through ``mujoco.rollout`` (the step path one control period at a
+time, the batch path in chunks of :data:`CHUNK_SECONDS` for many controllers on
+threads), record the same per-physics-step arrays and scan them with the same code,
+so a controller gets bit-identical signals on either path. An episode ends at the
+first non-foot ground contact (collision), at a diverged simulation (MuJoCo resets the
+state after a warning, or ``rollout`` stops on one: either way the simulated time is
+wrong) or at an invalid action, or after ``MaxTime``.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+from mujoco import rollout as mj_rollout
+
+from .fitness import EpisodeMetrics, compute_metrics
+from .robot import RobotModel
+from .signals import Signals, derive_signals
+
+__all__ = ["Outcome", "StepSimulator", "RolloutRunner", "CHUNK_SECONDS", "scan_chunk"]
+
+#: Simulated seconds per rollout call on the batch path (the early-abort granularity).
+CHUNK_SECONDS = 1.0
+
+_FULL = mujoco.mjtState.mjSTATE_FULLPHYSICS
+
+
+@dataclass
+class Outcome:
+    """How an episode went: its signals up to its end, and why it ended.
+
+    Attributes
+    ----------
+    signals : Signals
+        Per-physics-step signals before the end step.
+    collision_step : int or None
+        Physics step at which a non-foot geom touched the ground.
+    failure : str
+        Why the evaluation failed (empty when it did not).
+    states : array, shape (n, n_state), or None
+        Full-physics state after every step (only when recorded, for replays).
+    """
+
+    signals: Signals
+    collision_step: int | None
+    failure: str
+    states: np.ndarray | None = None
+
+    def metrics(self, robot: RobotModel) -> EpisodeMetrics:
+        """The episode's metrics (see :func:`locomotion_env.fitness.compute_metrics`)."""
+        cfg = robot.config
+        return compute_metrics(self.signals, cfg.timestep, cfg.countdown_steps,
+                               collision_step=self.collision_step, failure=self.failure)
+
+
+def scan_chunk(times: np.ndarray, sensordata: np.ndarray, first_step: int, robot: RobotModel,
+               limit: int) -> tuple[int, str | None, str]:
+    """Find where a recorded chunk of an episode ends.
+
+    Parameters
+    ----------
+    times : array, shape (n,)
+        Simulated time after each step of the chunk (s).
+    sensordata : array, shape (n, nsensordata)
+        Sensor values of each step.
+    first_step : int
+        Episode step index of the chunk's first sample.
+    robot : RobotModel
+        The model (timestep, sensor layout).
+    limit : int
+        Number of samples that may be used at most (the rest follow an invalid action).
+
+    Returns
+    -------
+    keep : int
+        Number of valid samples before the end of the episode (or all of them).
+    event : {"collision", "failure", None}
+        What ended the episode inside this chunk, if anything.
+    reason : str
+        Failure text for a "failure" event.
+    """
+    dt = robot.model.opt.timestep
+    n = min(int(times.shape[0]), limit)
+    expected = (first_step + 1 + np.arange(n)) * dt
+    bad = ~(np.abs(times[:n] - expected) <= 0.5 * dt)
+    f = int(np.argmax(bad)) if bad.any() else n
+    lay = robot.layout
+    ngc = sensordata[:f, lay.ground] - sensordata[:f, lay.foot_contact].sum(axis=1)
+    hit = ngc > 0.5
+    if hit.any():
+        return int(np.argmax(hit)), "collision", ""
+    if f < n:
+        t = (first_step + f) * dt
+        return f, "failure", f"simulation diverged at t = {t:.3f} s (MuJoCo warning or non-finite state)"
+    return n, None, ""
+
+
+class _Recorder:
+    """Collects chunks of one episode and builds its Outcome."""
+
+    def __init__(self, robot: RobotModel, record_states: bool) -> None:
+        self.robot = robot
+        self.parts: list[Signals] = []
+        self.states: list[np.ndarray] | None = [] if record_states else None
+        self.collision_step: int | None = None
+        self.failure = ""
+        self.steps = 0
+
+    def add(self, states: np.ndarray, sensordata: np.ndarray, limit: int,
+            limit_reason: str = "") -> bool:
+        """Scan and store a chunk; return True when the episode has ended."""
+        robot = self.robot
+        keep, event, reason = scan_chunk(states[:, 0], sensordata, self.steps, robot, limit)
+        speed = states[:keep, robot.state_qvel_slice][:, robot.dof_adr]
+        self.parts.append(derive_signals(sensordata[:keep], speed, robot.layout,
+                                         robot.config.foot_pos_z))
+        if self.states is not None:
+            self.states.append(states[:keep].copy())
+        first = self.steps
+        self.steps += keep
+        if event == "collision":
+            self.collision_step = first + keep
+            return True
+        if event == "failure":
+            self.failure = reason
+            return True
+        if keep < states.shape[0] and limit_reason:
+            self.failure = limit_reason
+            return True
+        return self.steps >= robot.config.n_steps
+
+    def fail(self, reason: str) -> None:
+        self.failure = reason
+
+    def outcome(self) -> Outcome:
+        if self.parts:
+            signals = Signals.concatenate(self.parts) if len(self.parts) > 1 else self.parts[0]
+        else:
+            n = self.robot.model.nsensordata
+            signals = derive_signals(np.empty((0, n)), np.empty((0, self.robot.n_act)),
+                                     self.robot.layout, self.robot.config.foot_pos_z)
+        states = None if self.states is None else (
+            np.concatenate(self.states) if self.states else np.empty((0, self.robot.n_state)))
+        return Outcome(signals, self.collision_step, self.failure, states)
+
+
+def _observer(robot: RobotModel):
+    """Build ``observe(state, sensordata, out)`` for the observation vector of ``robot``."""
+    nq = robot.model.nq
+    joint_idx = np.concatenate([[0], 1 + robot.qpos_adr, 1 + nq + robot.dof_adr])
+    quat = 1 + robot.root_qpos_adr + 3
+    gyro = np.arange(3) + 1 + nq + robot.root_dof_adr + 3
+    n_j = joint_idx.shape[0]
+    contact = robot.layout.foot_contact
+    foot_z = None if robot.config.foot_pos_z is None else robot.layout.foot_pos[:, 2]
+    threshold = robot.config.foot_pos_z
+
+    def observe(state: np.ndarray, sensordata: np.ndarray, out: np.ndarray) -> np.ndarray:
+        out[:n_j] = state[joint_idx]
+        w, x, y, z = state[quat:quat + 4]
+        out[n_j] = math.atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y))
+        out[n_j + 1] = math.asin(max(-1.0, min(1.0, 2.0 * (w * y - z * x))))
+        out[n_j + 2] = math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+        out[n_j + 3:n_j + 6] = state[gyro]
+        if foot_z is None:
+            out[n_j + 6:] = sensordata[contact] > 0
+        else:
+            out[n_j + 6:] = sensordata[foot_z] < threshold
+        return out
+
+    return observe
+
+
+class StepSimulator:
+    """Runs one episode a control step at a time (for closed-loop controllers).
+
+    Parameters
+    ----------
+    robot : RobotModel
+        The model to simulate.
+    record_states : bool
+        Keep the full-physics state of every step (for replays).
+
+    Notes
+    -----
+    Observations (see ``robot.observation_names``) are read from the state at the
+    start of the control step; the foot contacts from the sensors of the last
+    physics step. ``roll_rate``, ``pitch_rate`` and ``yaw_rate`` are the body-frame
+    angular velocity (what a gyro measures).
+    """
+
+    def __init__(self, robot: RobotModel, record_states: bool = False) -> None:
+        self.robot = robot
+        m = robot.model
+        self._record_states = record_states
+        self._data = [mujoco.MjData(m)]
+        self._rollout = mj_rollout.Rollout(nthread=0)
+        nsub = robot.config.n_substeps
+        self._state = np.empty((1, robot.n_state))
+        self._ctrl = np.zeros((1, nsub, m.nu))
+        self._out_state = np.empty((1, nsub, robot.n_state))
+        self._out_sens = np.empty((1, nsub, m.nsensordata))
+        self._observe = _observer(robot)
+        self._obs = np.zeros(len(robot.observation_names))
+        self._sens = np.zeros(m.nsensordata)
+        self._rec: _Recorder | None = None
+        self._control_step = 0
+        self.done = True
+
+    @property
+    def n_observations(self) -> int:
+        """Length of the observation vector."""
+        return self._obs.shape[0]
+
+    @property
+    def state(self) -> np.ndarray:
+        """Full-physics state at the start of the next control step, shape (n_state,)."""
+        return self._state[0]
+
+    @property
+    def time(self) -> float:
+        """Time at the start of the next control step (s): control step index x period.
+
+        The nominal value, not MuJoCo's accumulated ``data.time``, so that a controller
+        sees exactly the times of the open-loop path.
+        """
+        return self._control_step * self.robot.config.control_period
+
+    def reset(self, seed: int | None = None) -> None:
+        """Start an episode from ``robot.start_state(seed)``."""
+        m = self.robot.model
+        self._state[0] = self.robot.start_state(seed)
+        d = self._data[0]
+        mujoco.mj_resetData(m, d)
+        mujoco.mj_setState(m, d, self._state[0], _FULL)
+        mujoco.mj_forward(m, d)
+        self._sens[:] = d.sensordata
+        self._rec = _Recorder(self.robot, self._record_states)
+        self._control_step = 0
+        self.done = False
+
+    def observe(self, out: np.ndarray | None = None) -> np.ndarray:
+        """The observation vector, shape (n_observations,) (written into ``out`` if given)."""
+        out = self._obs if out is None else out
+        self._observe(self._state[0], self._sens, out)
+        out[0] = self.time
+        return out
+
+    def step(self, targets: np.ndarray) -> bool:
+        """Apply joint targets, shape (n_act,), for one control period; return ``done``."""
+        if self.done:
+            raise RuntimeError("the episode has ended; call reset()")
+        rec = self._rec
+        targets = np.asarray(targets, dtype=float)
+        if targets.shape != (self.robot.n_act,) or not np.isfinite(targets).all():
+            bad = "non-finite" if targets.shape == (self.robot.n_act,) else f"shape {targets.shape}"
+            rec.fail(f"invalid action ({bad}) at t = {self.time:.3f} s")
+            self.done = True
+            return True
+        self._ctrl[0] = targets
+        nsub = self._ctrl.shape[1]
+        self._rollout.rollout([self.robot.model], self._data, self._state, self._ctrl, nstep=nsub,
+                              state=self._out_state, sensordata=self._out_sens, skip_checks=True)
+        self.done = rec.add(self._out_state[0], self._out_sens[0], nsub)
+        self._state[0] = self._out_state[0, -1]
+        self._sens[:] = self._out_sens[0, -1]
+        self._control_step += 1
+        return self.done
+
+    def fail(self, reason: str) -> None:
+        """End the episode as failed (for example when the controller raised)."""
+        if self._rec is not None and not self.done:
+            self._rec.fail(f"{reason} at t = {self.time:.3f} s")
+        self.done = True
+
+    def last_signals(self) -> Signals | None:
+        """Signals of the physics steps of the last control step (None before the first)."""
+        if self._rec is None or not self._rec.parts:
+            return None
+        return self._rec.parts[-1]
+
+    def outcome(self) -> Outcome:
+        """Signals and end of the episode run so far."""
+        if self._rec is None:
+            raise RuntimeError("no episode has been started; call reset()")
+        return self._rec.outcome()
+
+
+class RolloutRunner:
+    """Simulates many open-loop control sequences with threaded ``mujoco.rollout``.
+
+    Parameters
+    ----------
+    robot : RobotModel
+        The model to simulate.
+    nthread : int, optional
+        Threads of the rollout pool (default: the number of CPUs; 0 runs on the caller).
+    """
+
+    def __init__(self, robot: RobotModel, nthread: int | None = None) -> None:
+        self.robot = robot
+        self.nthread = (os.cpu_count() or 1) if nthread is None else int(nthread)
+        self._rollout = mj_rollout.Rollout(nthread=self.nthread)
+        self._data = [mujoco.MjData(robot.model) for _ in range(max(1, self.nthread))]
+
+    def close(self) -> None:
+        """Stop the thread pool."""
+        self._rollout.close()
+
+    def run(self, controls: np.ndarray, start_states: np.ndarray, ends: np.ndarray | None = None,
+            end_reasons: list[str] | None = None, record_states: bool = False) -> list[Outcome]:
+        """Simulate a batch of episodes.
+
+        Parameters
+        ----------
+        controls : array, shape (n_batch, n_control_steps, n_act)
+            Joint targets of every control step.
+        start_states : array, shape (n_batch, n_state)
+            Full-physics start states.
+        ends : array of int, shape (n_batch,), optional
+            Control step at which each sequence becomes invalid (default: none does).
+        end_reasons : list of str, optional
+            Failure text of each invalid end.
+        record_states : bool
+            Keep every step's state in the outcomes.
+
+        Returns
+        -------
+        outcomes : list of Outcome
+        """
+        robot = self.robot
+        cfg = robot.config
+        n_batch, n_ctrl, nu = controls.shape
+        if n_ctrl != cfg.n_control_steps or nu != robot.n_act:
+            raise ValueError(f"controls must have shape (n, {cfg.n_control_steps}, {robot.n_act}), "
+                             f"got {controls.shape}")
+        nsub = cfg.n_substeps
+        ends = np.full(n_batch, n_ctrl, dtype=int) if ends is None else np.asarray(ends, dtype=int)
+        reasons = end_reasons or [""] * n_batch
+        recs = [_Recorder(robot, record_states) for _ in range(n_batch)]
+        state = np.array(start_states, dtype=float, copy=True)
+        active = [i for i in range(n_batch) if ends[i] > 0]
+        for i in range(n_batch):
+            if ends[i] <= 0:
+                recs[i].fail(reasons[i])
+        chunk = max(1, int(round(CHUNK_SECONDS / cfg.control_period)))
+        for c0 in range(0, n_ctrl, chunk):
+            if not active:
+                break
+            c1 = min(n_ctrl, c0 + chunk)
+            block = controls[active, c0:c1]
+            block = np.where(np.isfinite(block), block, 0.0)  # rows past an invalid end are unused
+            u = np.ascontiguousarray(np.repeat(block, nsub, axis=1))
+            out_state, out_sens = self._rollout.rollout(robot.model, self._data, state[active], u)
+            still = []
+            for j, i in enumerate(active):
+                limit = (ends[i] - c0) * nsub
+                done = recs[i].add(out_state[j], out_sens[j], limit, reasons[i])
+                state[i] = out_state[j, -1]
+                if not done:
+                    still.append(i)
+            active = still
+        return [r.outcome() for r in recs]
