@@ -20,9 +20,9 @@ def lib_dir() -> Path:
     return LIB
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")
 def default_graph() -> bagel.Graph:
-    """The shipped default controller (load once per module; copy before editing)."""
+    """The shipped default controller (loaded once; copy before editing)."""
     return bagel.load_graph(DEFAULT_GRAPH)
 
 

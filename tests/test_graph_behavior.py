@@ -1,0 +1,129 @@
+"""bagel.GraphBehavior: a BAGEL graph as a bolero_core BlackBoxBehavior."""
+
+from __future__ import annotations
+
+import pickle
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import bagel
+from bolero_core.representation import BlackBoxBehavior
+
+ROOT = Path(__file__).resolve().parent.parent
+DEFAULT = ROOT / "graphs" / "easy4_cpg.yml"
+
+# y = w * x + b with a self-loop accumulator z += x: state, an input and declared parameters
+SMALL = """
+nodes:
+- {id: 1, type: INPUT, name: x}
+- {id: 2, type: PIPE, name: gain, inputs: [{name: in1, type: SUM, bias: 0.5}]}
+- {id: 3, type: PIPE, name: acc}
+- {id: 4, type: OUTPUT, name: y}
+- {id: 5, type: OUTPUT, name: z}
+edges:
+- {fromNodeId: 1, toNodeId: 2, weight: 2.0}
+- {fromNodeId: 1, toNodeId: 3, weight: 1.0}
+- {fromNodeId: 3, toNodeId: 3, weight: 1.0}
+- {fromNodeId: 2, toNodeId: 4, weight: 1.0}
+- {fromNodeId: 3, toNodeId: 5, weight: 1.0}
+parameters:
+  gain.in1.bias: {lower: -1.0, upper: 1.0, description: offset}
+  "x.out1->gain.in1.weight": {lower: 0.0, upper: 5.0, description: gain}
+"""
+
+
+@pytest.fixture
+def small() -> bagel.Graph:
+    return bagel.Graph.from_yaml_string(SMALL)
+
+
+def _episode(beh, xs):
+    beh.reset()
+    out = np.empty((len(xs), len(beh.output_names)))
+    for t, x in enumerate(xs):
+        beh.set_inputs(np.atleast_1d(x))
+        beh.step()
+        beh.get_outputs(out[t])
+    return out
+
+
+def test_is_a_black_box_behavior_with_the_declared_parameters(small):
+    beh = bagel.GraphBehavior(small)
+    assert isinstance(beh, BlackBoxBehavior)
+    beh.init(1, 2)
+    assert beh.parameter_names == ["gain.in1.bias", "x.out1->gain.in1.weight"]
+    assert beh.get_n_params() == 2
+    np.testing.assert_array_equal(beh.get_params(), [0.5, 2.0])
+    np.testing.assert_array_equal(beh.lower, [-1.0, 0.0])
+    with pytest.raises(bagel.BagelError, match="1 inputs"):
+        beh.init(3, 2)
+
+
+def test_get_set_params_round_trip_and_bounds(small):
+    beh = bagel.GraphBehavior(small)
+    beh.set_params(np.array([-0.25, 4.0]))
+    np.testing.assert_array_equal(beh.get_params(), [-0.25, 4.0])
+    with pytest.raises(bagel.BagelError, match="outside its bounds"):
+        beh.set_params(np.array([0.0, 9.0]))
+    with pytest.raises(bagel.BagelError, match="shape"):
+        beh.set_params(np.zeros(3))
+    clipped = bagel.GraphBehavior(small, clip=True)
+    clipped.set_params(np.array([3.0, -1.0]))
+    np.testing.assert_array_equal(clipped.get_params(), [1.0, 0.0])
+
+
+def test_stepping_equals_the_graphs_own_evaluation(small):
+    beh = bagel.GraphBehavior(small)
+    beh.set_params(np.array([0.1, 3.0]))
+    xs = np.linspace(-1, 1, 9)
+    ref = beh.graph.compile()
+    expected = ref.run(xs[:, None])
+    np.testing.assert_array_equal(_episode(beh, xs), expected)
+    np.testing.assert_allclose(expected[:, 0], 3.0 * xs + 0.1)
+    np.testing.assert_allclose(expected[:, 1], np.cumsum(xs))
+    # reset clears the accumulator
+    np.testing.assert_array_equal(_episode(beh, xs), expected)
+
+
+def test_all_parameters_option(small):
+    beh = bagel.GraphBehavior(small, parameters="all")
+    assert beh.get_n_params() == len(bagel.ParameterView(small))
+    assert np.isinf(beh.upper).any()
+    with pytest.raises(bagel.BagelError, match="parameters must be one of"):
+        bagel.GraphBehavior(small, parameters="some")
+
+
+def test_graph_without_declarations_needs_all():
+    g = bagel.Graph.from_yaml_string(SMALL.split("parameters:")[0])
+    with pytest.raises(bagel.BagelError, match="parameters='all'"):
+        bagel.GraphBehavior(g)
+
+
+def test_meta_parameters_set_named_graph_parameters(small):
+    beh = bagel.GraphBehavior(small)
+    beh.set_meta_parameters(["gain.in1.bias"], [-0.5])
+    np.testing.assert_array_equal(beh.get_params(), [-0.5, 2.0])
+    beh.reset()
+    beh.set_inputs(np.array([1.0]))
+    beh.step()
+    out = np.zeros(2)
+    beh.get_outputs(out)
+    assert out[0] == 1.5
+
+
+def test_default_cpg_as_behavior_and_pickle():
+    beh = bagel.GraphBehavior(DEFAULT)
+    beh.init(0, 16)
+    p = beh.get_params()
+    p[0] = 1.0  # frequency
+    beh.set_params(p)
+    first = _episode(beh, np.zeros((50, 0)))
+    clone = pickle.loads(pickle.dumps(beh))
+    np.testing.assert_array_equal(clone.get_params(), p)
+    np.testing.assert_array_equal(_episode(clone, np.zeros((50, 0))), first)
+    ref = bagel.load_graph(DEFAULT)
+    view = bagel.ParameterView(ref, declared_only=True)
+    view.set(p)
+    np.testing.assert_array_equal(first, ref.compile().run(np.zeros((50, 0))))
