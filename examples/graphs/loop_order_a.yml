@@ -1,0 +1,14 @@
+# yaml-language-server: $schema=../../bagel/graph.schema.json
+# A loop a -> b -> a. The depth-first search in edge-list order meets b -> a last,
+# so b -> a is the delay: a runs first and the output is 1, 2, 3, ... for input 1.
+# loop_order_b.yml has the same edges in another order, and the delay moves.
+nodes:
+  - {name: x, type: INPUT}
+  - {name: a, type: PIPE}
+  - {name: b, type: PIPE}
+  - {name: y, type: OUTPUT}
+edges:
+  - {fromNode: x, toNode: a}
+  - {fromNode: a, toNode: b}
+  - {fromNode: b, toNode: a}
+  - {fromNode: b, toNode: y}
