@@ -47,8 +47,8 @@ __all__ = [
 
 
 def flatten(graph: Graph) -> Graph:
-    """Inline every sub-graph (see :func:`bagel.flatten.flatten_graph`)."""
-    from .flatten import flatten_graph
+    """Inline every sub-graph (see :func:`bagel.flattening.flatten_graph`)."""
+    from .flattening import flatten_graph
 
     return flatten_graph(graph)
 

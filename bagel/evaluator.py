@@ -26,12 +26,7 @@ from .parameters import ParameterView, iter_slots
 
 __all__ = ["Evaluator", "BACKENDS"]
 
-try:  # the code generators land in a later commit; until then "compiled" interprets
-    from . import codegen_batch, codegen_scalar  # noqa: F401
 
-    _HAVE_CODEGEN = True
-except ImportError:
-    _HAVE_CODEGEN = False
 
 BACKENDS = ("interpreter", "compiled")
 
@@ -91,7 +86,7 @@ class Evaluator:
 
     def _make_engine(self):
         n = 1 if self.batch is None else self.batch
-        if self.backend == "interpreter" or not _HAVE_CODEGEN:
+        if self.backend == "interpreter":
             from .interpreter import Interpreter
 
             return _ArrayAdapter(Interpreter(self.graph, self.batch, self._table), n,

@@ -120,6 +120,16 @@ def _level(graph: Graph, path: tuple[str, ...]) -> Graph:
     return g
 
 
+def _node(graph: Graph, node_id: int, cache: dict | None):
+    """Node lookup with a per-call cache of id maps (views of big graphs stay linear)."""
+    if cache is None:
+        return graph.node(node_id)
+    nodes = cache.get(id(graph))
+    if nodes is None:
+        nodes = cache[id(graph)] = graph.node_map()
+    return nodes[node_id]
+
+
 class ParameterView:
     """Every weight, bias, default and extern parameter of a graph as a float vector.
 
@@ -187,21 +197,21 @@ class ParameterView:
         except KeyError:
             raise BagelError(f"unknown parameter {name!r}{did_you_mean(name, self.names)}") from None
 
-    def _read(self, slot: ParamSlot) -> float:
+    def _read(self, slot: ParamSlot, cache: dict | None = None) -> float:
         g = _level(self.graph, slot.path)
         if slot.kind == "weight":
             return float(g.edges[slot.a].weight)
-        node = g.node(slot.a)
+        node = _node(g, slot.a, cache)
         if slot.kind == "extern":
             return float(_extern_parameters(node)[slot.b])  # type: ignore[index]
         return float(getattr(node.inputs[slot.b], slot.kind))  # type: ignore[index]
 
-    def _write(self, slot: ParamSlot, value: float) -> None:
+    def _write(self, slot: ParamSlot, value: float, cache: dict | None = None) -> None:
         g = _level(self.graph, slot.path)
         if slot.kind == "weight":
             g.edges[slot.a].weight = value
             return
-        node = g.node(slot.a)
+        node = _node(g, slot.a, cache)
         if slot.kind == "extern":
             node.extern_parameters[slot.b] = value  # type: ignore[index]
         else:
@@ -214,7 +224,8 @@ class ParameterView:
         -------
         values : array, shape (n_params,)
         """
-        return np.array([self._read(s) for s in self.slots], dtype=float)
+        cache: dict = {}
+        return np.array([self._read(s, cache) for s in self.slots], dtype=float)
 
     def check(self, values) -> np.ndarray:
         """Coerce ``values`` to shape (n_params,) and check them against the bounds.
@@ -237,5 +248,6 @@ class ParameterView:
     def set(self, values) -> None:
         """Write ``values`` (shape (n_params,)) into the graph, after :meth:`check`."""
         v = self.check(values)
+        cache: dict = {}
         for slot, x in zip(self.slots, v.tolist(), strict=True):
-            self._write(slot, x)
+            self._write(slot, x, cache)

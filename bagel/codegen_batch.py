@@ -1,0 +1,262 @@
+"""Compiled batched back-end: generated numpy code stepping ``batch`` instances at once.
+
+Every value slot of the :class:`bagel.plan.Plan` is a row of one preallocated array of
+shape (n_slots, batch); a step is straight-line code calling one numpy ufunc per arithmetic
+operation with a preallocated ``out`` buffer, so no array is allocated inside a step.
+Delays need no copies: a slot read before its writer runs still holds the previous step's
+row. Parameters are closure variables holding either a float (shared by all instances) or
+an array of shape (batch,) (one value per instance), so the same code serves both.
+The generated code contains only generated names and numbers the generator chose.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .nodetypes import EPSILON, SIGMOID_SLOPE
+from .plan import OpPlan, Plan, PortPlan, build_plan
+
+__all__ = ["BatchProgram", "generate_batch_source"]
+
+_UFUNCS = {
+    "_mul": np.multiply, "_add": np.add, "_div": np.divide, "_less": np.less,
+    "_greater": np.greater, "_not": np.logical_not, "_fabs": np.fabs, "_sqrt": np.sqrt,
+    "_exp": np.exp, "_copy": np.copyto, "_median": np.median,
+    "_sin": np.sin, "_cos": np.cos, "_tan": np.tan, "_asin": np.arcsin, "_acos": np.arccos,
+    "_tanh": np.tanh, "_atan2": np.arctan2, "_pow": np.power, "_fmod": np.fmod,
+}
+_UNARY = {"SIN": "_sin", "COS": "_cos", "TAN": "_tan", "ASIN": "_asin", "ACOS": "_acos",
+          "TANH": "_tanh", "SQRT": "_sqrt", "ABS": "_fabs"}
+_BINARY = {"ATAN2": "_atan2", "POW": "_pow", "MOD": "_fmod"}
+_EPS = repr(float(EPSILON))
+_NEG_SLOPE = repr(-float(SIGMOID_SLOPE))
+_PASS = ("PIPE", "INPUT", "OUTPUT")
+
+
+class _Gen:
+    def __init__(self, plan: Plan, ops: list[OpPlan]) -> None:
+        self.plan = plan
+        self.ops = ops
+        self.lines: list[str] = []
+        self.params_used: set[int] = set()
+        self.max_edges = max((len(p.edges) + (p.external is not None)
+                              for op in ops for p in op.ports), default=0)
+
+    def p(self, index: int) -> str:
+        self.params_used.add(index)
+        return f"p{index}"
+
+    def edge_values(self, port: PortPlan) -> list[tuple[str, str | None]]:
+        out: list[tuple[str, str | None]] = []
+        if port.external is not None:
+            out.append((f"u{port.external}", None))
+        out += [(f"v{s}", self.p(w)) for s, w in port.edges]
+        return out
+
+    def term(self, value: str, weight: str | None, into: str) -> str:
+        """Emit ``into = value * weight``; return the name holding the product."""
+        if weight is None:
+            return value  # an external input arrives with weight 1 (x * 1.0 == x)
+        self.lines.append(f"_mul({value}, {weight}, {into})")
+        return into
+
+    def merge(self, port: PortPlan, m: str) -> None:
+        """Emit code leaving the merged value of ``port`` in buffer ``m``."""
+        b, d = self.p(port.bias), self.p(port.default)
+        edges = self.edge_values(port)
+        kind = port.merge
+        L = self.lines
+        if kind in ("SUM", "MEAN"):
+            start = b if kind == "SUM" else "0.0"
+            if not edges:
+                L.append(f"_add({start}, {d}, {m})")
+            for i, (v, w) in enumerate(edges):
+                e = self.term(v, w, "t0")
+                L.append(f"_add({start if i == 0 else m}, {e}, {m})")
+            if kind == "MEAN":
+                L.append(f"_div({m}, {float(max(len(edges), 1))!r}, {m})")
+                L.append(f"_add({m}, {b}, {m})")
+        elif kind == "PRODUCT":
+            if not edges:
+                L.append(f"_mul({b}, {d}, {m})")
+            for i, (v, w) in enumerate(edges):
+                e = self.term(v, w, "t0")
+                L.append(f"_mul({b if i == 0 else m}, {e}, {m})")
+        elif kind in ("MIN", "MAX"):
+            cmp = "_less" if kind == "MIN" else "_greater"
+            L.append(f"_copy({m}, {b})")
+            for v, w in edges or [(d, None)]:
+                e = self.term(v, w, "t0")
+                # c_bagel: `if (e < value) value = e;` (a NaN never replaces)
+                L.append(f"{cmp}({e}, {m}, k0)")
+                L.append(f"_copy({m}, {e}, where=k0)")
+        elif kind == "WEIGHTED_SUM":
+            if not edges:
+                L.append(f"_add(0.0, {d}, {m})")
+                L.append(f"_add({m}, {b}, {m})")
+                return
+            for i, (v, w) in enumerate(edges):
+                e = self.term(v, w, "t0")
+                L.append(f"_add({'0.0' if i == 0 else m}, {e}, {m})")
+                L.append(f"_fabs({w if w is not None else '1.0'}, t1)")
+                L.append(f"_add({'0.0' if i == 0 else 't2'}, t1, t2)")
+            L.append(f"_div({m}, t2, {m})")
+            L.append(f"_add({m}, {b}, {m})")
+            L.append(f"_greater(t2, {_EPS}, k0)")
+            L.append("_not(k0, k0)")
+            L.append(f"_copy({m}, {b}, where=k0)")
+        elif kind == "MEDIAN":
+            if not edges:
+                L.append(f"_add({d}, {b}, {m})")
+                return
+            for i, (v, w) in enumerate(edges):
+                if w is None:
+                    L.append(f"_copy(E[{i}], {v})")
+                else:
+                    L.append(f"_mul({v}, {w}, E[{i}])")
+            L.append(f"_median(E[:{len(edges)}], axis=0, out={m})")
+            L.append(f"_add({m}, {b}, {m})")
+        elif kind == "NORM":
+            L.append(f"_mul({b}, {b}, {m})")
+            for v, w in edges or [(d, None)]:
+                if w is None:
+                    L.append(f"_mul({v}, {v}, t0)")
+                else:
+                    L.append(f"_mul({v}, {w}, t0)")
+                    L.append("_mul(t0, t0, t0)")
+                L.append(f"_add({m}, t0, {m})")
+            L.append(f"_sqrt({m}, {m})")
+        else:
+            raise ValueError(f"unknown merge {kind!r}")
+
+    def op(self, k: int, op: OpPlan) -> None:
+        L = self.lines
+        if op.kind in _PASS:
+            out = f"v{op.outs[0]}"
+            aliased = op.outs[0] in op.reads()
+            self.merge(op.ports[0], "m0" if aliased else out)
+            if aliased:
+                L.append(f"_copy({out}, m0)")
+            return
+        args = [f"m{i}" for i in range(len(op.ports))]
+        for port, m in zip(op.ports, args, strict=True):
+            self.merge(port, m)
+        if op.kind == "EXTERN":
+            call = f"x{k}.step([{', '.join(f'{a}.copy()' for a in args)}])"
+            if op.outs:
+                L.append(f"r = {call}")
+                for j, s in enumerate(op.outs):
+                    L.append(f"_copy(v{s}, r[{j}])")
+            else:
+                L.append(call)
+            return
+        out = f"v{op.outs[0]}"
+        a = args
+        if op.kind == "DIVIDE":
+            L.append(f"_div(1.0, {a[0]}, {out})")
+        elif op.kind == "FSIGMOID":
+            # 1 / (1 + exp(-(slope * x))); (-slope) * x == -(slope * x) exactly
+            L.append(f"_mul({a[0]}, {_NEG_SLOPE}, {out})")
+            L.append(f"_exp({out}, {out})")
+            L.append(f"_add({out}, 1.0, {out})")
+            L.append(f"_div(1.0, {out}, {out})")
+        elif op.kind in _UNARY:
+            L.append(f"{_UNARY[op.kind]}({a[0]}, {out})")
+        elif op.kind in _BINARY:
+            L.append(f"{_BINARY[op.kind]}({a[0]}, {a[1]}, {out})")
+        elif op.kind == ">0":
+            L.append(f"_greater({a[0]}, 0.0, k0)")
+            L.append(f"_copy({out}, {a[2]})")
+            L.append(f"_copy({out}, {a[1]}, where=k0)")
+        elif op.kind == "==0":
+            L.append(f"_fabs({a[0]}, t0)")
+            L.append(f"_less(t0, {_EPS}, k0)")
+            L.append(f"_copy({out}, {a[2]})")
+            L.append(f"_copy({out}, {a[1]}, where=k0)")
+        else:
+            raise ValueError(f"unknown node type {op.kind!r}")
+
+    def body(self) -> list[str]:
+        for k, op in enumerate(self.ops):
+            self.op(k, op)
+        return self.lines
+
+
+def generate_batch_source(plan: Plan) -> tuple[str, list[int]]:
+    """Source of the factory ``_make(T, V, U, M, E, K, X)`` and the extern op indices."""
+    ops = plan.live_ops()
+    g = _Gen(plan, ops)
+    lines = g.body()
+    slots = sorted({s for op in ops for s in op.outs} | {s for op in ops for s in op.reads()})
+    src = ["def _make(T, V, U, M, E, K, X):"]
+    src += [f"    p{i} = T[{i}]" for i in sorted(g.params_used)]
+    src += [f"    v{s} = V[{s}]" for s in slots]
+    src += [f"    u{i} = U[{i}]" for i in range(plan.n_inputs)]
+    src += [f"    m{i} = M[{i}]" for i in range(3)]
+    src += [f"    t{i} = M[{3 + i}]" for i in range(3)]
+    src += ["    k0 = K[0]"]
+    externs = [k for k, op in enumerate(ops) if op.kind == "EXTERN"]
+    src += [f"    x{k} = X[{k}]" for k in externs]
+    src.append("    def step():")
+    src.extend(f"        {line}" for line in lines or ["pass"])
+    src.append("    return step")
+    return "\n".join(src) + "\n", externs
+
+
+class BatchProgram:
+    """Engine for ``batch`` instances (see the module docstring).
+
+    Parameters
+    ----------
+    graph : Graph
+        A valid graph.
+    batch : int
+        Number of instances.
+    table : list of float or array, shape (batch,)
+        Parameter table (full :class:`bagel.ParameterView` order).
+    """
+
+    def __init__(self, graph, batch: int, table: list) -> None:
+        self.plan = build_plan(graph)
+        self.batch = batch
+        ops = self.plan.live_ops()
+        self.source, self.extern_ops = generate_batch_source(self.plan)
+        n = batch
+        self.V = np.zeros((self.plan.n_slots, n))
+        self.U = np.zeros((self.plan.n_inputs, n))
+        self.M = np.zeros((6, n))
+        max_e = max((len(p.edges) + 1 for op in ops for p in op.ports), default=1)
+        self.E = np.zeros((max_e, n))
+        self.K = np.zeros((1, n), dtype=bool)
+        n_out = len(self.plan.outputs)
+        self._out = self.V[self.plan.n_slots - n_out:] if n_out else np.zeros((0, n))
+        self._extern_params = {k: ops[k].extern[1] for k in self.extern_ops}
+        self.externs = {k: ops[k].extern[0]({name: table[i] for name, i in
+                                             self._extern_params[k].items()}, batch)
+                        for k in self.extern_ops}
+        namespace = dict(_UFUNCS)
+        namespace["__builtins__"] = {}
+        exec(compile(self.source, "<bagel compiled batch graph>", "exec"), namespace)  # noqa: S102
+        self._make = namespace["_make"]
+        self.set_table(table, _init=True)
+
+    def set_table(self, table: list, _init: bool = False) -> None:
+        self._table = list(table)
+        if not _init:
+            for k, ext in self.externs.items():
+                ext.set_parameters({name: self._table[i]
+                                    for name, i in self._extern_params[k].items()})
+        self._step = self._make(self._table, self.V, self.U, self.M, self.E, self.K,
+                                self.externs)
+
+    def reset(self) -> None:
+        self.V.fill(0.0)
+        for ext in self.externs.values():
+            ext.reset()
+
+    def step(self, inputs: np.ndarray) -> np.ndarray:
+        """``inputs`` shape (n_inputs, batch) -> outputs shape (batch, n_outputs)."""
+        np.copyto(self.U, inputs)
+        with np.errstate(all="ignore"):
+            self._step()
+        return self._out.T.copy()

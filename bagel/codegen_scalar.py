@@ -1,0 +1,325 @@
+"""Compiled single-instance back-end: generated straight-line Python on plain floats.
+
+The code is generated from a :class:`bagel.plan.Plan` and contains only generated names and
+numbers the generator itself chose (never text from a graph file). Parameters and the
+values that carry over between steps (delays) live in closure cells, so a step is one call of
+one function without lists or dicts, and :mod:`math` functions are called directly.
+
+IEEE semantics without guarding: Python's ``math`` raises where C returns NaN or inf
+(``math.sin(inf)``, ``1.0 / 0.0``, ``math.exp(1000)``). The generated ``fast`` step uses the
+raising functions; it writes its state only at the end, so when it raises, the same step is
+run again by the ``safe`` variant, whose helpers return the C results. Graphs with extern nodes
+(which have side effects) always use the safe variant.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .nodetypes import EPSILON, SIGMOID_SLOPE
+from .plan import OpPlan, Plan, PortPlan, build_plan
+
+__all__ = ["ScalarProgram", "generate_scalar_source"]
+
+_NAN = math.nan
+_INF = math.inf
+
+
+def _guard(f):
+    def g(*args):
+        try:
+            return f(*args)
+        except ValueError:
+            return _NAN
+
+    return g
+
+
+def _recip(x: float) -> float:
+    if x == 0.0:
+        return math.copysign(_INF, x)
+    return 1.0 / x
+
+
+def _fsigmoid(x: float) -> float:
+    try:
+        return 1.0 / (1.0 + math.exp(-(SIGMOID_SLOPE * x)))
+    except OverflowError:
+        return 0.0
+
+
+def _pow(x: float, y: float) -> float:
+    with np.errstate(all="ignore"):
+        return float(np.power(np.float64(x), np.float64(y)))
+
+
+def _fmod(x: float, y: float) -> float:
+    with np.errstate(all="ignore"):
+        return float(np.fmod(np.float64(x), np.float64(y)))
+
+
+def _median(values: tuple[float, ...]) -> float:
+    if any(v != v for v in values):
+        return _NAN
+    s = sorted(values)
+    n = len(s)
+    if n % 2:
+        return s[n // 2]
+    return (s[n // 2] + s[n // 2 - 1]) / 2.0
+
+
+#: function name in generated code -> (fast implementation, safe implementation)
+_FUNCS = {
+    "_sin": (math.sin, _guard(math.sin)),
+    "_cos": (math.cos, _guard(math.cos)),
+    "_tan": (math.tan, _guard(math.tan)),
+    "_asin": (math.asin, _guard(math.asin)),
+    "_acos": (math.acos, _guard(math.acos)),
+    "_tanh": (math.tanh, math.tanh),
+    "_sqrt": (math.sqrt, _guard(math.sqrt)),
+    "_atan2": (math.atan2, math.atan2),
+    "_pow": (math.pow, _pow),
+    "_fmod": (math.fmod, _fmod),
+    "_exp": (math.exp, math.exp),
+    "_recip": (_recip, _recip),
+    "_fsig": (_fsigmoid, _fsigmoid),
+}
+_UNARY = {"SIN": "_sin", "COS": "_cos", "TAN": "_tan", "ASIN": "_asin", "ACOS": "_acos",
+          "TANH": "_tanh", "SQRT": "_sqrt"}
+_BINARY = {"ATAN2": "_atan2", "POW": "_pow", "MOD": "_fmod"}
+_EPS = repr(float(EPSILON))
+# node types whose fast code may raise where C returns NaN or inf
+_RISKY = {"DIVIDE", "SIN", "COS", "TAN", "ASIN", "ACOS", "SQRT", "POW", "MOD", "FSIGMOID"}
+_SLOPE = repr(float(SIGMOID_SLOPE))
+
+
+class _Gen:
+    """Generates the body of one step function."""
+
+    def __init__(self, plan: Plan, ops: list[OpPlan], safe: bool) -> None:
+        self.plan = plan
+        self.ops = ops
+        self.safe = safe
+        self.lines: list[str] = []
+        self.tmp = 0
+        written_at = {}
+        for i, op in enumerate(ops):
+            for s in op.outs:
+                written_at[s] = i
+        # a slot read by an op at or before its writer carries the previous step's value
+        self.state = sorted({s for i, op in enumerate(ops) for s in op.reads()
+                             if i <= written_at[s]})
+        self.written: set[int] = set()
+        self.params_used: set[int] = set()
+
+    def new_tmp(self) -> str:
+        self.tmp += 1
+        return f"t{self.tmp}"
+
+    def value(self, slot: int) -> str:
+        return f"v{slot}" if slot in self.written else f"s{slot}"
+
+    def p(self, index: int) -> str:
+        self.params_used.add(index)
+        return f"p{index}"
+
+    def terms(self, port: PortPlan) -> list[str]:
+        out = [f"u{port.external}"] if port.external is not None else []
+        out += [f"{self.value(s)} * {self.p(w)}" for s, w in port.edges]
+        return out
+
+    def merge(self, port: PortPlan) -> str:
+        """Emit statements for one port's merge; return the expression of its value."""
+        b, d = self.p(port.bias), self.p(port.default)
+        es = self.terms(port)
+        m = port.merge
+        if m == "SUM":
+            return " + ".join([b, *es]) if es else f"{b} + {d}"
+        if m == "PRODUCT":
+            return " * ".join([b, *(f"({e})" for e in es)]) if es else f"{b} * {d}"
+        if m in ("MIN", "MAX"):
+            return f"_{m.lower()}({', '.join([b, *(es or [d])])})"
+        if m == "MEAN":
+            if not es:
+                return f"(0.0 + {d}) / 1.0 + {b}"
+            return f"(0.0 + {' + '.join(es)}) / {float(len(es))!r} + {b}"
+        if m == "MEDIAN":
+            if not es:
+                return f"{d} + {b}"
+            return f"_median(({', '.join(es)},)) + {b}"
+        if m == "NORM":
+            names = []
+            for e in es or [d]:
+                t = self.new_tmp()
+                self.lines.append(f"{t} = {e}")
+                names.append(f"{t} * {t}")
+            return f"_sqrt({' + '.join([f'{b} * {b}', *names])})"
+        if m == "WEIGHTED_SUM":
+            if not es:
+                return f"(0.0 + {d}) / 1.0 + {b}"
+            total, sum_w = self.new_tmp(), self.new_tmp()
+            weights = ["1.0"] if port.external is not None else []
+            weights += [self.p(w) for _, w in port.edges]
+            self.lines.append(f"{total} = 0.0 + {' + '.join(es)}")
+            self.lines.append(f"{sum_w} = 0.0 + {' + '.join(f'abs({w})' for w in weights)}")
+            return f"(({total} / {sum_w} + {b}) if {sum_w} > {_EPS} else {b})"
+        raise ValueError(f"unknown merge {m!r}")
+
+    def f(self, name: str) -> str:
+        """Name of helper ``name`` in this variant (safe helpers carry a ``_s`` suffix)."""
+        return f"{name}_s" if self.safe else name
+
+    def function(self, kind: str, args: list[str]) -> str:
+        if kind in ("PIPE", "INPUT", "OUTPUT"):
+            return args[0]
+        if kind == "DIVIDE":
+            return f"_recip({args[0]})" if self.safe else f"1.0 / {args[0]}"
+        if kind == "FSIGMOID":
+            if self.safe:
+                return f"_fsig({args[0]})"
+            return f"1.0 / (1.0 + _exp(-({_SLOPE} * {args[0]})))"
+        if kind == "ABS":
+            return f"abs({args[0]})"
+        if kind in _UNARY:
+            return f"{self.f(_UNARY[kind])}({args[0]})"
+        if kind in _BINARY:
+            return f"{self.f(_BINARY[kind])}({args[0]}, {args[1]})"
+        if kind == ">0":
+            return f"({args[1]} if {args[0]} > 0.0 else {args[2]})"
+        if kind == "==0":
+            return f"({args[1]} if abs({args[0]}) < {_EPS} else {args[2]})"
+        raise ValueError(f"unknown node type {kind!r}")
+
+    def body(self) -> list[str]:
+        n_in = self.plan.n_inputs
+        if n_in:
+            self.lines.append(", ".join(f"u{i}" for i in range(n_in)) + (" = u" if n_in > 1 else ", = u"))
+        for k, op in enumerate(self.ops):
+            args = []
+            for port in op.ports:
+                expr = self.merge(port)
+                if len(op.ports) == 1 and op.kind != "EXTERN":
+                    args.append(f"({expr})")
+                else:
+                    t = self.new_tmp()
+                    self.lines.append(f"{t} = {expr}")
+                    args.append(t)
+            if op.kind == "EXTERN":
+                outs = ", ".join(f"v{s}" for s in op.outs)
+                call = f"x{k}.step([{', '.join(args)}])"
+                if op.outs:
+                    self.lines.append(f"{outs}, = {call}" if len(op.outs) == 1 else f"{outs} = {call}")
+                    for s in op.outs:
+                        self.lines.append(f"v{s} = float(v{s})")
+                else:
+                    self.lines.append(call)
+            else:
+                self.lines.append(f"v{op.outs[0]} = {self.function(op.kind, args)}")
+            self.written.update(op.outs)
+        for s in self.state:
+            self.lines.append(f"s{s} = v{s}")
+        outs = ", ".join(f"v{s}" for s in self.plan.outputs)
+        self.lines.append(f"return _array(({outs}{',' if len(self.plan.outputs) == 1 else ''}))")
+        return self.lines
+
+
+def generate_scalar_source(plan: Plan, has_extern: bool) -> tuple[str, list[int], list[int]]:
+    """Source text of the factory ``_make(T, S, X)``; also the state slots and extern op indices.
+
+    ``T`` is the parameter table, ``S`` the initial values of the state slots, ``X`` maps
+    operation index to extern object. The factory returns ``(step, get_state)``.
+    """
+    ops = plan.live_ops()
+    risky = any(op.kind in _RISKY for op in ops)
+    if has_extern or not risky:
+        variants = [("_safe", True)]
+    else:
+        variants = [("_fast", False), ("_safe", True)]
+    bodies = []
+    gens = []
+    for name, safe in variants:
+        g = _Gen(plan, ops, safe)
+        bodies.append((name, g.body()))
+        gens.append(g)
+    state = gens[0].state
+    params = sorted(set().union(*(g.params_used for g in gens)))
+    externs = [k for k, op in enumerate(ops) if op.kind == "EXTERN"]
+    src = ["def _make(T, S, X):"]
+    for i in params:
+        src.append(f"    p{i} = T[{i}]")
+    for j, s in enumerate(state):
+        src.append(f"    s{s} = S[{j}]")
+    for k in externs:
+        src.append(f"    x{k} = X[{k}]")
+    nonlocal_line = f"        nonlocal {', '.join(f's{s}' for s in state)}" if state else None
+    for name, lines in bodies:
+        src.append(f"    def {name}(u):")
+        if nonlocal_line:
+            src.append(nonlocal_line)
+        src.extend(f"        {line}" for line in lines)
+    if len(variants) == 1:
+        src.append("    step = _safe")
+    else:
+        src.append("    def step(u):")
+        src.append("        try:")
+        src.append("            return _fast(u)")
+        src.append("        except (ValueError, ZeroDivisionError, OverflowError):")
+        src.append("            return _safe(u)")
+    src.append("    def get_state():")
+    src.append(f"        return [{', '.join(f's{s}' for s in state)}]")
+    src.append("    return step, get_state")
+    return "\n".join(src) + "\n", state, externs
+
+
+class ScalarProgram:
+    """Engine for one instance (see the module docstring).
+
+    Parameters
+    ----------
+    graph : Graph
+        A valid graph.
+    table : list of float
+        Parameter table (full :class:`bagel.ParameterView` order).
+    """
+
+    def __init__(self, graph, table: list) -> None:
+        self.plan = build_plan(graph)
+        ops = self.plan.live_ops()
+        has_extern = any(op.kind == "EXTERN" for op in ops)
+        self.source, self.state_slots, self.extern_ops = generate_scalar_source(self.plan, has_extern)
+        self.externs = {k: ops[k].extern[0]({n: float(table[i]) for n, i in ops[k].extern[1].items()},
+                                            None)
+                        for k in self.extern_ops}
+        self._extern_params = {k: ops[k].extern[1] for k in self.extern_ops}
+        namespace = {"_array": np.array, "_min": min, "_max": max, "_median": _median,
+                     "__builtins__": {"abs": abs, "float": float, "ValueError": ValueError,
+                                      "ZeroDivisionError": ZeroDivisionError,
+                                      "OverflowError": OverflowError}}
+        for name, (fast, safe) in _FUNCS.items():
+            namespace[name] = fast
+            namespace[f"{name}_s"] = safe
+        code = compile(self.source, "<bagel compiled graph>", "exec")
+        exec(code, namespace)  # noqa: S102 - source generated above from numbers only
+        self._make = namespace["_make"]
+        self._namespace = namespace
+        self._table = [float(x) for x in table]
+        self._build([0.0] * len(self.state_slots))
+
+    def _build(self, state: list[float]) -> None:
+        self._step, self._get_state = self._make(self._table, state, self.externs)
+
+    def step(self, inputs: list[float]) -> np.ndarray:
+        return self._step(inputs)
+
+    def reset(self) -> None:
+        self._build([0.0] * len(self.state_slots))
+        for ext in self.externs.values():
+            ext.reset()
+
+    def set_table(self, table: list) -> None:
+        self._table = [float(x) for x in table]
+        for k, ext in self.externs.items():
+            ext.set_parameters({n: self._table[i] for n, i in self._extern_params[k].items()})
+        self._build(self._get_state())
