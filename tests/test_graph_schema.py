@@ -131,3 +131,48 @@ def test_check_against_schema_names_the_place(validator):
     with pytest.raises(bagel.BagelError, match=r"^my\.yml: nodes/1/type: 'SINUS' is not one of"):
         check_against_schema(data, "my.yml")
     check_against_schema(yaml.safe_load(GOOD))
+
+
+# --------------------------------------------------------- docs/graph-format.md examples
+DOC = ROOT / "docs" / "graph-format.md"
+EXAMPLES = ROOT / "examples" / "graphs"
+
+
+def _doc_graphs() -> list[str]:
+    """The complete graphs among the doc's yaml code blocks."""
+    import re
+
+    blocks = re.findall(r"```yaml\n(.*?)```", DOC.read_text(encoding="utf-8"), re.DOTALL)
+    return [b for b in blocks if isinstance(yaml.safe_load(b), dict) and "nodes" in yaml.safe_load(b)]
+
+
+def test_doc_graphs_load_and_match_the_schema():
+    jsonschema = pytest.importorskip("jsonschema")
+    graphs = _doc_graphs()
+    assert len(graphs) >= 7
+    validator = jsonschema.Draft202012Validator(load_schema())
+    for text in graphs:
+        bagel.Graph.from_yaml_string(text, base_dir=EXAMPLES, source="graph-format.md")
+        assert [e.message for e in validator.iter_errors(yaml.safe_load(text))] == []
+
+
+def test_doc_examples_are_the_example_files():
+    loaded = [bagel.Graph.from_yaml_string(t, base_dir=EXAMPLES) for t in _doc_graphs()]
+    for name in ("accumulator.yml", "accumulator_ids.yml", "loop_order_a.yml",
+                 "loop_order_b.yml", "two_legs.yml"):
+        assert bagel.load_graph(EXAMPLES / name) in loaded, name
+
+
+def test_doc_merge_trap_numbers():
+    (text,) = [t for t in _doc_graphs() if "WEIGHTED_SUM" in t]
+    graph = bagel.Graph.from_yaml_string(text)
+    out = graph.compile().step({"a": -3.0, "b": -1.0})
+    assert dict(zip(graph.output_names, out.tolist(), strict=True)) == {
+        "m": -1.0, "r": 0.0, "p": 0.0, "w": -0.5, "d": 3.0}
+
+
+def test_doc_parameter_block_is_the_sine_oscillators():
+    text = DOC.read_text(encoding="utf-8")
+    declared = bagel.load_graph(EXAMPLES / "sine_oscillator.yml").parameters
+    for name, spec in declared.items():
+        assert f'"{name}": {{lower: {spec.lower!r}, upper: {spec.upper!r}' in text
