@@ -22,6 +22,7 @@ import uuid
 from collections.abc import Sequence
 from typing import Any
 
+import dask
 from distributed import Client, KilledWorker, LocalCluster, WorkerPlugin, get_worker
 
 from ..evaluation import EvaluationResult, Evaluator, Task
@@ -37,9 +38,21 @@ from .common import (
 from .errors import ParallelError
 from .factory import parse_dask_address
 
-__all__ = ["DaskEvaluator"]
+__all__ = ["DaskEvaluator", "LOCAL_CLUSTER_CONFIG"]
 
 logger = logging.getLogger(__name__)
+
+# Settings of a cluster started for ``local:N``: the same cores run the scheduler, the client
+# and the workers here, so the background sampling Dask does by default (profiler every 10 ms,
+# event-loop ticks every 20 ms, work stealing every 100 ms) is turned down. docs/cluster.md
+# gives the same settings for clusters users start themselves.
+LOCAL_CLUSTER_CONFIG = {
+    "distributed.worker.profile.enabled": False,
+    "distributed.admin.tick.interval": "1s",
+    "distributed.admin.system-monitor.interval": "5s",
+    "distributed.worker.memory.monitor-interval": "1s",
+    "distributed.scheduler.work-stealing": False,
+}
 
 # key -> monotonic start time of the chunks running in this worker process
 _RUNNING: dict[str, float] = {}
@@ -56,7 +69,7 @@ class _TaskPlugin(WorkerPlugin):
         os.environ[THREADS_VARIABLE] = "1"
 
 
-def _run_chunk(plugin: str, candidates: list, seeds: list[int], failure_fitness: float) -> list:
+def _run_chunk(candidates: list, seeds: list[int], plugin: str, failure_fitness: float) -> list:
     """Evaluate a chunk on a worker (the function each Dask task runs)."""
     worker = get_worker()
     key = str(worker.get_current_task())
@@ -104,7 +117,9 @@ class DaskEvaluator(Evaluator):
         Candidates per Dask task; default 1, or ``ceil(n / (2 threads))`` for a
         task with ``evaluate_batch``.
     max_in_flight : int, optional
-        Futures submitted and not yet read; default twice the cluster's threads.
+        Futures submitted and not yet read; default ``max(32, 4 threads)``
+        (Dask's per-task cost falls with the window; waiting tasks are
+        queued on the scheduler, so a wider window does not unbalance workers).
     poll_interval : float
         Seconds between checks for overdue evaluations (only with a timeout).
     connect_timeout : float
@@ -162,10 +177,11 @@ class DaskEvaluator(Evaluator):
             return Client(address)
         kind, n = parse_dask_address(address)
         if kind == "local":
-            self._cluster = LocalCluster(
-                n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
-                dashboard_address=None, silence_logs=logging.ERROR,
-            )
+            with dask.config.set(LOCAL_CLUSTER_CONFIG):
+                self._cluster = LocalCluster(
+                    n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
+                    dashboard_address=None, silence_logs=logging.ERROR,
+                )
             return Client(self._cluster)
         try:
             return Client(address, timeout=connect_timeout)
@@ -192,7 +208,7 @@ class DaskEvaluator(Evaluator):
             return []
         candidates = list(candidates)
         threads = max(1, self.n_threads())
-        limit = self.max_in_flight or 2 * threads
+        limit = self.max_in_flight or max(32, 4 * threads)
         chunk = self.chunk_size or 1
         if self.chunk_size is None and has_batch_method(self.task):
             chunk = max(1, -(-len(candidates) // (2 * threads)))
@@ -205,16 +221,21 @@ class DaskEvaluator(Evaluator):
         last_check = 0.0
         try:
             while not ledger.done:
-                while len(in_flight) < limit and (job := ledger.next_job()) is not None:
-                    self._submit(job, candidates, seeds, in_flight, done)
+                jobs: list[tuple[int, ...]] = []
+                while len(in_flight) + len(jobs) < limit and (job := ledger.next_job()) is not None:
+                    jobs.append(job)
+                if jobs:
+                    self._submit(jobs, candidates, seeds, in_flight, done)
                 self.stats.max_in_flight = max(self.stats.max_in_flight, len(in_flight))
                 wait_for = None if self.timeout is None else self.poll_interval
+                ready = []
                 try:
-                    future = done.get(timeout=wait_for)
+                    ready.append(done.get(timeout=wait_for))
+                    while not done.empty():  # read every finished chunk in one gather
+                        ready.append(done.get_nowait())
                 except queue.Empty:
-                    future = None
-                if future is not None and future.key in in_flight:
-                    self._collect(in_flight.pop(future.key), ledger)
+                    pass
+                self._collect([in_flight.pop(f.key) for f in ready if f.key in in_flight], ledger)
                 if self.timeout is not None and time.monotonic() - last_check > self.poll_interval:
                     last_check = time.monotonic()
                     self._stop_overdue(in_flight, ledger)
@@ -224,31 +245,51 @@ class DaskEvaluator(Evaluator):
             raise
         return list(ledger.results)
 
-    def _submit(self, job, candidates, seeds, in_flight, done) -> None:
-        self._serial += 1
-        key = f"bolero-eval-{self._token}-{self._serial}"
-        future = self.client.submit(
-            _run_chunk, self._plugin, [candidates[i] for i in job], [seeds[i] for i in job],
-            self.failure_fitness, key=key, pure=False,
+    def _submit(self, jobs, candidates, seeds, in_flight, done) -> None:
+        """Submit chunks in one message to the scheduler."""
+        keys = []
+        for _ in jobs:
+            self._serial += 1
+            keys.append(f"bolero-eval-{self._token}-{self._serial}")
+        futures = self.client.map(
+            _run_chunk, [[candidates[i] for i in job] for job in jobs],
+            [[seeds[i] for i in job] for job in jobs], plugin=self._plugin,
+            failure_fitness=self.failure_fitness, key=keys, pure=False,
         )
-        in_flight[key] = (future, job, time.monotonic())
-        future.add_done_callback(done.put)
+        now = time.monotonic()
+        for key, future, job in zip(keys, futures, jobs, strict=True):
+            in_flight[key] = (future, job, now)
+            future.add_done_callback(done.put)
 
-    def _collect(self, entry: tuple[Any, tuple[int, ...], float], ledger: Ledger) -> None:
+    def _collect(self, entries: list[tuple[Any, tuple[int, ...], float]], ledger: Ledger) -> None:
+        """Read finished chunks with one gather; handle the failed ones one by one."""
+        finished = [e for e in entries if e[0].status == "finished"]
+        rest = [e for e in entries if e[0].status != "finished"]
+        if finished:
+            try:
+                values = self.client.gather([future for future, _, _ in finished])
+            except Exception:  # e.g. a result lost with its worker before it was read
+                rest += finished
+            else:
+                for (_, job, _), results in zip(finished, values, strict=True):
+                    ledger.complete(job, results)
+        for entry in rest:
+            self._read_one(entry, ledger)
+
+    def _read_one(self, entry: tuple[Any, tuple[int, ...], float], ledger: Ledger) -> None:
         future, job, _ = entry
-        if future.status == "finished":
-            ledger.complete(job, future.result())
-            return
-        error = future.exception() if future.status == "error" else None
-        if isinstance(error, KilledWorker):
+        try:
+            results = future.result()
+        except KilledWorker:
             # Dask re-ran it on other workers already: this candidate kills workers.
             logger.warning("evaluations %s killed their Dask workers repeatedly", list(job))
             ledger.lost(job, "Dask gave up after repeated worker deaths", final=True)
+        except Exception as error:  # infrastructure only: the task's own errors are results
+            logger.warning("evaluations %s were lost (%s: %s); running them again",
+                           list(job), type(error).__name__, error)
+            ledger.lost(job, f"{type(error).__name__}: {error}")
         else:
-            reason = f"{type(error).__name__}: {error}" if error else f"future {future.status}"
-            logger.warning("evaluations %s were lost (%s); running them again", list(job), reason)
-            ledger.lost(job, reason)
-        future.release()
+            ledger.complete(job, results)
 
     def _stop_overdue(self, in_flight: dict, ledger: Ledger) -> None:
         """Cancel evaluations running past their deadline and kill their workers."""
