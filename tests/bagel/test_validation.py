@@ -137,9 +137,13 @@ def test_validate_in_memory_edits():
 
 def test_unknown_keys_are_kept_and_warned():
     text = GOOD_NODES.replace("name: s}", "name: s, colour: red}") + GOOD_EDGES + "layout: {a: 1}\n"
-    with pytest.warns(bagel.BagelWarning, match="unknown top-level key 'layout'"):
+    with pytest.warns(bagel.BagelWarning) as record:
         graph = bagel.Graph.from_yaml_string(text)
+    messages = [str(w.message) for w in record]
+    assert any("<string>:3: node 's' (id 2): unknown key 'colour' kept" in m for m in messages)
+    assert any("unknown top-level key 'layout' kept" in m for m in messages)
     assert graph.extra == {"layout": {"a": 1}}
     assert graph.node(2).extra == {"colour": "red"}
-    again = bagel.Graph.from_yaml_string(graph.to_yaml_string())
+    with pytest.warns(bagel.BagelWarning, match="unknown (top-level )?key"):
+        again = bagel.Graph.from_yaml_string(graph.to_yaml_string())
     assert again == graph
