@@ -11,14 +11,14 @@ weight of an edge                           ``src.out_port->dst.in_port.weight``
 second, third, ... edge between the same    ``src.out_port->dst.in_port.weight#2``, ...
 ports
 parameter ``p`` of an EXTERN node           ``node.p``
-any of these inside sub-graph instance      every node name prefixed ``S/`` (``S/T/`` for
-``S`` (the SUBGRAPH node's name)            nested instances), e.g. ``S/a.out1->S/b.in1.weight``
+any of these inside sub-graph instance      the name prefixed ``S/`` once (``S/T/`` for
+``S`` (the SUBGRAPH node's name)            nested instances): ``S/n.p.bias``,
+                                            ``S/a.out1->b.in1.weight``
 ==========================================  ==========================================
 
-These are also the names :func:`bagel.flatten` gives the flat graph's nodes, so a parameter
-inside a sub-graph keeps its name in the flat graph. The SUBGRAPH node's own ports
-(``S.port.bias``) and the edges into and out of ``S`` are the exception: in the flat graph
-they belong to the PIPE nodes ``S/<port>``.
+:func:`bagel.flattening.flatten_with_names` maps these names to those of the flat graph
+(whose nodes are called ``S/n``; the SUBGRAPH node's own ports ``S.port.bias`` belong to the
+PIPE nodes ``S/<port>`` there).
 
 Order: for each graph level, the nodes in file order (per node its input ports, bias then
 default, then its extern parameters), then the edges in file order, then the sub-graph
@@ -99,7 +99,7 @@ def iter_slots(graph: Graph, path: tuple[str, ...] = (), prefix: str = "",
     for k, e in enumerate(graph.edges):
         src, dst = nodes[e.from_id], nodes[e.to_id]
         base = (f"{prefix}{src.name}.{src.outputs[e.from_output].name}->"
-                f"{prefix}{dst.name}.{dst.inputs[e.to_input].name}.weight")
+                f"{dst.name}.{dst.inputs[e.to_input].name}.weight")
         count = seen[base] = seen.get(base, 0) + 1
         yield ParamSlot(base if count == 1 else f"{base}#{count}", path, "weight", k, None), graph
     for node in graph.nodes:

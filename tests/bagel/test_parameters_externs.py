@@ -15,10 +15,10 @@ def test_parameter_names_follow_the_documented_scheme(bagel_data):
     assert "a.u.bias" in names and "b.u.bias" in names  # the SUBGRAPH node's own ports
     assert "x.out1->b.u.weight" in names
     assert "b.total->b_total.in1.weight" in names
-    assert "a/acc.in1.bias" in names and "b/acc.out1->b/acc.in1.weight" in names
+    assert "a/acc.in1.bias" in names and "b/acc.out1->acc.in1.weight" in names
     assert "a/total.in1.bias" in names  # child OUTPUT ports are real
     assert "a/u.in1.bias" not in names  # child INPUT ports are replaced by a.u
-    assert "a/u.out1->a/acc.in1.weight" in names
+    assert "a/u.out1->acc.in1.weight" in names
     assert len(set(names)) == len(names)
 
 
