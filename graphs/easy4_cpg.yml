@@ -15,7 +15,7 @@ nodes:
   inputs:
   - {idx: 0, name: phase, type: SUM, bias: 0.0, default: 0.0}
   - {idx: 1, name: offset, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 2, name: duty, type: SUM, bias: 0.5, default: 0.0}
+  - {idx: 2, name: duty, type: SUM, bias: 0.55, default: 0.0}
   outputs:
   - {idx: 0, name: pulse}
   - {idx: 1, name: leg_phase}
@@ -37,7 +37,7 @@ nodes:
   inputs:
   - {idx: 0, name: phase, type: SUM, bias: 0.0, default: 0.0}
   - {idx: 1, name: offset, type: SUM, bias: 0.5, default: 0.0}
-  - {idx: 2, name: duty, type: SUM, bias: 0.5, default: 0.0}
+  - {idx: 2, name: duty, type: SUM, bias: 0.55, default: 0.0}
   outputs:
   - {idx: 0, name: pulse}
   - {idx: 1, name: leg_phase}
@@ -59,7 +59,7 @@ nodes:
   inputs:
   - {idx: 0, name: phase, type: SUM, bias: 0.0, default: 0.0}
   - {idx: 1, name: offset, type: SUM, bias: 0.5, default: 0.0}
-  - {idx: 2, name: duty, type: SUM, bias: 0.5, default: 0.0}
+  - {idx: 2, name: duty, type: SUM, bias: 0.55, default: 0.0}
   outputs:
   - {idx: 0, name: pulse}
   - {idx: 1, name: leg_phase}
@@ -81,7 +81,7 @@ nodes:
   inputs:
   - {idx: 0, name: phase, type: SUM, bias: 0.0, default: 0.0}
   - {idx: 1, name: offset, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 2, name: duty, type: SUM, bias: 0.5, default: 0.0}
+  - {idx: 2, name: duty, type: SUM, bias: 0.55, default: 0.0}
   outputs:
   - {idx: 0, name: pulse}
   - {idx: 1, name: leg_phase}
@@ -150,10 +150,10 @@ nodes:
   subgraph_name: gaussian_kernel.yml
   inputs:
   - {idx: 0, name: phase, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 1, name: amplitude, type: SUM, bias: 0.32, default: 0.0}
+  - {idx: 1, name: amplitude, type: SUM, bias: 0.27, default: 0.0}
   - {idx: 2, name: center, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 3, name: width_left, type: SUM, bias: 0.19, default: 0.0}
-  - {idx: 4, name: width_right, type: SUM, bias: 0.19, default: 0.0}
+  - {idx: 3, name: width_left, type: SUM, bias: 0.14, default: 0.0}
+  - {idx: 4, name: width_right, type: SUM, bias: 0.14, default: 0.0}
   outputs:
   - {idx: 0, name: value}
 - id: 15
@@ -162,10 +162,10 @@ nodes:
   subgraph_name: gaussian_kernel.yml
   inputs:
   - {idx: 0, name: phase, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 1, name: amplitude, type: SUM, bias: -0.32, default: 0.0}
+  - {idx: 1, name: amplitude, type: SUM, bias: -0.27, default: 0.0}
   - {idx: 2, name: center, type: SUM, bias: 0.5, default: 0.0}
-  - {idx: 3, name: width_left, type: SUM, bias: 0.19, default: 0.0}
-  - {idx: 4, name: width_right, type: SUM, bias: 0.19, default: 0.0}
+  - {idx: 3, name: width_left, type: SUM, bias: 0.14, default: 0.0}
+  - {idx: 4, name: width_right, type: SUM, bias: 0.14, default: 0.0}
   outputs:
   - {idx: 0, name: value}
 - id: 16
@@ -174,10 +174,10 @@ nodes:
   subgraph_name: gaussian_kernel.yml
   inputs:
   - {idx: 0, name: phase, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 1, name: amplitude, type: SUM, bias: 0.48, default: 0.0}
-  - {idx: 2, name: center, type: SUM, bias: 0.68, default: 0.0}
-  - {idx: 3, name: width_left, type: SUM, bias: 0.17, default: 0.0}
-  - {idx: 4, name: width_right, type: SUM, bias: 0.17, default: 0.0}
+  - {idx: 1, name: amplitude, type: SUM, bias: 0.28, default: 0.0}
+  - {idx: 2, name: center, type: SUM, bias: 0.6, default: 0.0}
+  - {idx: 3, name: width_left, type: SUM, bias: 0.11, default: 0.0}
+  - {idx: 4, name: width_right, type: SUM, bias: 0.11, default: 0.0}
   outputs:
   - {idx: 0, name: value}
 - id: 17
@@ -246,10 +246,10 @@ nodes:
   subgraph_name: gaussian_kernel.yml
   inputs:
   - {idx: 0, name: phase, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 1, name: amplitude, type: SUM, bias: 0.32, default: 0.0}
+  - {idx: 1, name: amplitude, type: SUM, bias: 0.27, default: 0.0}
   - {idx: 2, name: center, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 3, name: width_left, type: SUM, bias: 0.19, default: 0.0}
-  - {idx: 4, name: width_right, type: SUM, bias: 0.19, default: 0.0}
+  - {idx: 3, name: width_left, type: SUM, bias: 0.14, default: 0.0}
+  - {idx: 4, name: width_right, type: SUM, bias: 0.14, default: 0.0}
   outputs:
   - {idx: 0, name: value}
 - id: 23
@@ -258,10 +258,10 @@ nodes:
   subgraph_name: gaussian_kernel.yml
   inputs:
   - {idx: 0, name: phase, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 1, name: amplitude, type: SUM, bias: -0.32, default: 0.0}
+  - {idx: 1, name: amplitude, type: SUM, bias: -0.27, default: 0.0}
   - {idx: 2, name: center, type: SUM, bias: 0.5, default: 0.0}
-  - {idx: 3, name: width_left, type: SUM, bias: 0.19, default: 0.0}
-  - {idx: 4, name: width_right, type: SUM, bias: 0.19, default: 0.0}
+  - {idx: 3, name: width_left, type: SUM, bias: 0.14, default: 0.0}
+  - {idx: 4, name: width_right, type: SUM, bias: 0.14, default: 0.0}
   outputs:
   - {idx: 0, name: value}
 - id: 24
@@ -270,10 +270,10 @@ nodes:
   subgraph_name: gaussian_kernel.yml
   inputs:
   - {idx: 0, name: phase, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 1, name: amplitude, type: SUM, bias: 0.48, default: 0.0}
-  - {idx: 2, name: center, type: SUM, bias: 0.68, default: 0.0}
-  - {idx: 3, name: width_left, type: SUM, bias: 0.17, default: 0.0}
-  - {idx: 4, name: width_right, type: SUM, bias: 0.17, default: 0.0}
+  - {idx: 1, name: amplitude, type: SUM, bias: 0.28, default: 0.0}
+  - {idx: 2, name: center, type: SUM, bias: 0.6, default: 0.0}
+  - {idx: 3, name: width_left, type: SUM, bias: 0.11, default: 0.0}
+  - {idx: 4, name: width_right, type: SUM, bias: 0.11, default: 0.0}
   outputs:
   - {idx: 0, name: value}
 - id: 25
@@ -342,10 +342,10 @@ nodes:
   subgraph_name: gaussian_kernel.yml
   inputs:
   - {idx: 0, name: phase, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 1, name: amplitude, type: SUM, bias: 0.32, default: 0.0}
+  - {idx: 1, name: amplitude, type: SUM, bias: 0.27, default: 0.0}
   - {idx: 2, name: center, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 3, name: width_left, type: SUM, bias: 0.19, default: 0.0}
-  - {idx: 4, name: width_right, type: SUM, bias: 0.19, default: 0.0}
+  - {idx: 3, name: width_left, type: SUM, bias: 0.14, default: 0.0}
+  - {idx: 4, name: width_right, type: SUM, bias: 0.14, default: 0.0}
   outputs:
   - {idx: 0, name: value}
 - id: 31
@@ -354,10 +354,10 @@ nodes:
   subgraph_name: gaussian_kernel.yml
   inputs:
   - {idx: 0, name: phase, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 1, name: amplitude, type: SUM, bias: -0.32, default: 0.0}
+  - {idx: 1, name: amplitude, type: SUM, bias: -0.27, default: 0.0}
   - {idx: 2, name: center, type: SUM, bias: 0.5, default: 0.0}
-  - {idx: 3, name: width_left, type: SUM, bias: 0.19, default: 0.0}
-  - {idx: 4, name: width_right, type: SUM, bias: 0.19, default: 0.0}
+  - {idx: 3, name: width_left, type: SUM, bias: 0.14, default: 0.0}
+  - {idx: 4, name: width_right, type: SUM, bias: 0.14, default: 0.0}
   outputs:
   - {idx: 0, name: value}
 - id: 32
@@ -366,10 +366,10 @@ nodes:
   subgraph_name: gaussian_kernel.yml
   inputs:
   - {idx: 0, name: phase, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 1, name: amplitude, type: SUM, bias: 0.48, default: 0.0}
-  - {idx: 2, name: center, type: SUM, bias: 0.68, default: 0.0}
-  - {idx: 3, name: width_left, type: SUM, bias: 0.17, default: 0.0}
-  - {idx: 4, name: width_right, type: SUM, bias: 0.17, default: 0.0}
+  - {idx: 1, name: amplitude, type: SUM, bias: 0.28, default: 0.0}
+  - {idx: 2, name: center, type: SUM, bias: 0.6, default: 0.0}
+  - {idx: 3, name: width_left, type: SUM, bias: 0.11, default: 0.0}
+  - {idx: 4, name: width_right, type: SUM, bias: 0.11, default: 0.0}
   outputs:
   - {idx: 0, name: value}
 - id: 33
@@ -438,10 +438,10 @@ nodes:
   subgraph_name: gaussian_kernel.yml
   inputs:
   - {idx: 0, name: phase, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 1, name: amplitude, type: SUM, bias: 0.32, default: 0.0}
+  - {idx: 1, name: amplitude, type: SUM, bias: 0.27, default: 0.0}
   - {idx: 2, name: center, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 3, name: width_left, type: SUM, bias: 0.19, default: 0.0}
-  - {idx: 4, name: width_right, type: SUM, bias: 0.19, default: 0.0}
+  - {idx: 3, name: width_left, type: SUM, bias: 0.14, default: 0.0}
+  - {idx: 4, name: width_right, type: SUM, bias: 0.14, default: 0.0}
   outputs:
   - {idx: 0, name: value}
 - id: 39
@@ -450,10 +450,10 @@ nodes:
   subgraph_name: gaussian_kernel.yml
   inputs:
   - {idx: 0, name: phase, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 1, name: amplitude, type: SUM, bias: -0.32, default: 0.0}
+  - {idx: 1, name: amplitude, type: SUM, bias: -0.27, default: 0.0}
   - {idx: 2, name: center, type: SUM, bias: 0.5, default: 0.0}
-  - {idx: 3, name: width_left, type: SUM, bias: 0.19, default: 0.0}
-  - {idx: 4, name: width_right, type: SUM, bias: 0.19, default: 0.0}
+  - {idx: 3, name: width_left, type: SUM, bias: 0.14, default: 0.0}
+  - {idx: 4, name: width_right, type: SUM, bias: 0.14, default: 0.0}
   outputs:
   - {idx: 0, name: value}
 - id: 40
@@ -462,10 +462,10 @@ nodes:
   subgraph_name: gaussian_kernel.yml
   inputs:
   - {idx: 0, name: phase, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 1, name: amplitude, type: SUM, bias: 0.48, default: 0.0}
-  - {idx: 2, name: center, type: SUM, bias: 0.68, default: 0.0}
-  - {idx: 3, name: width_left, type: SUM, bias: 0.17, default: 0.0}
-  - {idx: 4, name: width_right, type: SUM, bias: 0.17, default: 0.0}
+  - {idx: 1, name: amplitude, type: SUM, bias: 0.28, default: 0.0}
+  - {idx: 2, name: center, type: SUM, bias: 0.6, default: 0.0}
+  - {idx: 3, name: width_left, type: SUM, bias: 0.11, default: 0.0}
+  - {idx: 4, name: width_right, type: SUM, bias: 0.11, default: 0.0}
   outputs:
   - {idx: 0, name: value}
 - id: 41
@@ -498,14 +498,14 @@ nodes:
   type: OUTPUT
   name: fl_hip_pitch
   inputs:
-  - {idx: 0, name: in1, type: SUM, bias: 0.32, default: 0.0}
+  - {idx: 0, name: in1, type: SUM, bias: 0.4, default: 0.0}
   outputs:
   - {idx: 0, name: out1}
 - id: 45
   type: OUTPUT
   name: fl_knee
   inputs:
-  - {idx: 0, name: in1, type: SUM, bias: 0.25, default: 0.0}
+  - {idx: 0, name: in1, type: SUM, bias: 0.45, default: 0.0}
   outputs:
   - {idx: 0, name: out1}
 - id: 46
@@ -526,14 +526,14 @@ nodes:
   type: OUTPUT
   name: fr_hip_pitch
   inputs:
-  - {idx: 0, name: in1, type: SUM, bias: 0.32, default: 0.0}
+  - {idx: 0, name: in1, type: SUM, bias: 0.4, default: 0.0}
   outputs:
   - {idx: 0, name: out1}
 - id: 49
   type: OUTPUT
   name: fr_knee
   inputs:
-  - {idx: 0, name: in1, type: SUM, bias: 0.25, default: 0.0}
+  - {idx: 0, name: in1, type: SUM, bias: 0.45, default: 0.0}
   outputs:
   - {idx: 0, name: out1}
 - id: 50
@@ -554,14 +554,14 @@ nodes:
   type: OUTPUT
   name: rl_hip_pitch
   inputs:
-  - {idx: 0, name: in1, type: SUM, bias: 0.32, default: 0.0}
+  - {idx: 0, name: in1, type: SUM, bias: 0.4, default: 0.0}
   outputs:
   - {idx: 0, name: out1}
 - id: 53
   type: OUTPUT
   name: rl_knee
   inputs:
-  - {idx: 0, name: in1, type: SUM, bias: 0.25, default: 0.0}
+  - {idx: 0, name: in1, type: SUM, bias: 0.45, default: 0.0}
   outputs:
   - {idx: 0, name: out1}
 - id: 54
@@ -582,14 +582,14 @@ nodes:
   type: OUTPUT
   name: rr_hip_pitch
   inputs:
-  - {idx: 0, name: in1, type: SUM, bias: 0.32, default: 0.0}
+  - {idx: 0, name: in1, type: SUM, bias: 0.4, default: 0.0}
   outputs:
   - {idx: 0, name: out1}
 - id: 57
   type: OUTPUT
   name: rr_knee
   inputs:
-  - {idx: 0, name: in1, type: SUM, bias: 0.25, default: 0.0}
+  - {idx: 0, name: in1, type: SUM, bias: 0.45, default: 0.0}
   outputs:
   - {idx: 0, name: out1}
 edges:

@@ -1,17 +1,18 @@
 """The shipped default controller of the EASY4-like robot (``graphs/easy4_cpg.yml``).
 
 A trot: the diagonal pairs fl+rr and fr+rl are half a cycle apart. The pulse of a leg (on
-for half the cycle, local phase 0 to 0.5) is its stance: the hip pitch moves from forward
-(+0.64 rad) to back (0 rad), the knee stays near its offset. In swing (local phase 0.5 to 1)
-the hip swings forward and a knee kernel centred at 0.68 lifts the foot. Hip yaw and roll
-carry kernels of amplitude 0 that an optimizer can grow.
+for 55 % of the cycle, local phase 0 to 0.5) is its stance: the hip pitch moves from forward
+(+0.67 rad) to back (+0.13 rad), the knee stays near its offset. In swing (local phase 0.5
+to 1) the hip swings forward and a knee kernel centred at 0.6 lifts the foot. Hip yaw and
+roll carry kernels of amplitude 0 that an optimizer can grow.
 
 Sign conventions (robots/README.md): positive hip pitch moves the foot forward (+x), positive
 knee moves the lower leg backward, positive hip roll moves the leg outward on both sides.
 
-The values came from a short random local search (about 150 episodes of 10 s) in MuJoCo under
-the constraint that every joint speed the pattern asks for stays below 1.0 rad/s (the servo's
-no-load speed is 1.047 rad/s); they are rounded. Measured figures are in docs/cpg.md.
+The values came from a short random local search by hand (about 150 episodes of 10 s for
+speed, then about 200 evaluations of the paper's fitness with ``locomotion_env.evaluate``)
+under the constraint that every joint speed the pattern asks for stays below 1.0 rad/s (the
+servo's no-load speed is 1.047 rad/s); they are rounded. Measured figures are in docs/cpg.md.
 """
 
 from __future__ import annotations
@@ -21,7 +22,7 @@ from .spec import EASY4_LEGS, CPGSpec, JointSpec, KernelSpec, LegSpec, trot_offs
 __all__ = ["EASY4_FREQUENCY", "EASY4_DUTY", "easy4_spec", "write_easy4_default"]
 
 EASY4_FREQUENCY = 0.5  # Hz: a 2 s cycle, as in the paper's Figure 6
-EASY4_DUTY = 0.5
+EASY4_DUTY = 0.55
 
 
 def _idle() -> list[KernelSpec]:
@@ -40,9 +41,9 @@ def easy4_spec() -> CPGSpec:
         joints = [
             JointSpec(f"{leg}_hip_yaw", 0.0, _idle()),
             JointSpec(f"{leg}_hip_roll", 0.0, _idle()),
-            JointSpec(f"{leg}_hip_pitch", 0.32, [KernelSpec(0.32, 0.0, 0.19, 0.19),
-                                                 KernelSpec(-0.32, 0.5, 0.19, 0.19)]),
-            JointSpec(f"{leg}_knee", 0.25, [KernelSpec(0.48, 0.68, 0.17, 0.17),
+            JointSpec(f"{leg}_hip_pitch", 0.40, [KernelSpec(0.27, 0.0, 0.14, 0.14),
+                                                 KernelSpec(-0.27, 0.5, 0.14, 0.14)]),
+            JointSpec(f"{leg}_knee", 0.45, [KernelSpec(0.28, 0.60, 0.11, 0.11),
                                             KernelSpec(0.0, 0.25, 0.1, 0.1)]),
         ]
         legs.append(LegSpec(leg, offset, EASY4_DUTY, joints))

@@ -40,11 +40,13 @@ def test_default_graph_is_a_trot(default_graph):
     off = {leg.name: leg.offset for leg in spec.legs}
     assert off["fl"] == off["rr"] and off["fr"] == off["rl"]
     assert (off["fr"] - off["fl"]) % 1.0 == pytest.approx(0.5)
-    sig = reference.simulate(spec, STEPS_PER_CYCLE)
-    pulses = sig["pulse"]
+    half = STEPS_PER_CYCLE // 2
+    pulses = reference.simulate(spec, 2 * STEPS_PER_CYCLE)["pulse"]
     np.testing.assert_array_equal(pulses[:, 0], pulses[:, 3])
     np.testing.assert_array_equal(pulses[:, 1], pulses[:, 2])
-    assert np.all(pulses[:, 0] != pulses[:, 1]), "diagonal pairs alternate"
+    # fr is fl half a cycle later (up to a step at the edges, from rounding of the phase)
+    assert np.mean(pulses[half:, 1] == pulses[:-half, 0]) > 0.98
+    assert np.mean(pulses[:, 0] != pulses[:, 1]) > 0.8, "diagonal pairs mostly alternate"
 
 
 def test_default_graph_respects_the_servo_speed_limit(default_graph):
