@@ -21,7 +21,7 @@ __all__ = ["BatchProgram", "generate_batch_source"]
 _UFUNCS = {
     "_mul": np.multiply, "_add": np.add, "_div": np.divide, "_less": np.less,
     "_greater": np.greater, "_not": np.logical_not, "_fabs": np.fabs, "_sqrt": np.sqrt,
-    "_exp": np.exp, "_copy": np.copyto, "_median": np.median,
+    "_exp": np.exp, "_copy": np.copyto, "_median": np.median, "_where": np.where,
     "_sin": np.sin, "_cos": np.cos, "_tan": np.tan, "_asin": np.arcsin, "_acos": np.arccos,
     "_tanh": np.tanh, "_atan2": np.arctan2, "_pow": np.power, "_fmod": np.fmod,
 }
@@ -38,6 +38,7 @@ class _Gen:
         self.plan = plan
         self.ops = ops
         self.lines: list[str] = []
+        self.consts: list[str] = []  # factory lines: values of ports without edges
         self.params_used: set[int] = set()
         self.max_edges = max((len(p.edges) + (p.external is not None)
                               for op in ops for p in op.ports), default=0)
@@ -59,6 +60,26 @@ class _Gen:
             return value  # an external input arrives with weight 1 (x * 1.0 == x)
         self.lines.append(f"_mul({value}, {weight}, {into})")
         return into
+
+    def constant(self, port: PortPlan) -> str | None:
+        """For a port without edges: name of its value, computed once in the factory.
+
+        The expressions are those of :func:`bagel.ops.merge` without edges.
+        """
+        if port.edges or port.external is not None:
+            return None
+        b, d = self.p(port.bias), self.p(port.default)
+        expr = {
+            "SUM": f"_add({b}, {d})",
+            "PRODUCT": f"_mul({b}, {d})",
+            "MIN": f"_where(_less({d}, {b}), {d}, {b})",
+            "MAX": f"_where(_greater({d}, {b}), {d}, {b})",
+            "MEDIAN": f"_add({d}, {b})",
+            "NORM": f"_sqrt(_add(_mul({b}, {b}), _mul({d}, {d})))",
+        }.get(port.merge, f"_add(_div(_add(0.0, {d}), 1.0), {b})")  # MEAN, WEIGHTED_SUM
+        name = f"c{len(self.consts)}"
+        self.consts.append(f"{name} = {expr}")
+        return name
 
     def merge(self, port: PortPlan, m: str) -> None:
         """Emit code leaving the merged value of ``port`` in buffer ``m``."""
@@ -133,14 +154,21 @@ class _Gen:
         L = self.lines
         if op.kind in _PASS:
             out = f"v{op.outs[0]}"
+            const = self.constant(op.ports[0])
+            if const is not None:
+                L.append(f"_copy({out}, {const})")
+                return
             aliased = op.outs[0] in op.reads()
             self.merge(op.ports[0], "m0" if aliased else out)
             if aliased:
                 L.append(f"_copy({out}, m0)")
             return
-        args = [f"m{i}" for i in range(len(op.ports))]
-        for port, m in zip(op.ports, args, strict=True):
-            self.merge(port, m)
+        args = []
+        for i, port in enumerate(op.ports):
+            const = None if op.kind == "EXTERN" else self.constant(port)
+            if const is None:
+                self.merge(port, f"m{i}")
+            args.append(const or f"m{i}")
         if op.kind == "EXTERN":
             call = f"x{k}.step([{', '.join(f'{a}.copy()' for a in args)}])"
             if op.outs:
@@ -191,6 +219,7 @@ def generate_batch_source(plan: Plan) -> tuple[str, list[int]]:
     src = ["def _make(T, V, U, M, E, K, X):"]
     src += [f"    p{i} = T[{i}]" for i in sorted(g.params_used)]
     src += [f"    v{s} = V[{s}]" for s in slots]
+    src += [f"    {line}" for line in g.consts]
     src += [f"    u{i} = U[{i}]" for i in range(plan.n_inputs)]
     src += [f"    m{i} = M[{i}]" for i in range(3)]
     src += [f"    t{i} = M[{3 + i}]" for i in range(3)]
@@ -246,8 +275,9 @@ class BatchProgram:
             for k, ext in self.externs.items():
                 ext.set_parameters({name: self._table[i]
                                     for name, i in self._extern_params[k].items()})
-        self._step = self._make(self._table, self.V, self.U, self.M, self.E, self.K,
-                                self.externs)
+        with np.errstate(all="ignore"):
+            self._step = self._make(self._table, self.V, self.U, self.M, self.E, self.K,
+                                    self.externs)
 
     def reset(self) -> None:
         self.V.fill(0.0)

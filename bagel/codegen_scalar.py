@@ -113,6 +113,7 @@ class _Gen:
                              if i <= written_at[s]})
         self.written: set[int] = set()
         self.params_used: set[int] = set()
+        self.consts: list[str] = []  # factory lines: values of ports without edges
 
     def new_tmp(self) -> str:
         self.tmp += 1
@@ -131,7 +132,18 @@ class _Gen:
         return out
 
     def merge(self, port: PortPlan) -> str:
-        """Emit statements for one port's merge; return the expression of its value."""
+        """Emit statements for one port's merge; return the expression of its value.
+
+        A port without edges has a value that only depends on parameters: it is computed
+        once in the factory.
+        """
+        if not port.edges and port.external is None:
+            name = f"c{len(self.consts)}"
+            self.consts.append(f"{name} = {self.merge_expr(port)}")
+            return name
+        return self.merge_expr(port)
+
+    def merge_expr(self, port: PortPlan) -> str:
         b, d = self.p(port.bias), self.p(port.default)
         es = self.terms(port)
         m = port.merge
@@ -150,8 +162,10 @@ class _Gen:
                 return f"{d} + {b}"
             return f"_median(({', '.join(es)},)) + {b}"
         if m == "NORM":
+            if not es:
+                return f"_sqrt({b} * {b} + {d} * {d})"
             names = []
-            for e in es or [d]:
+            for e in es:
                 t = self.new_tmp()
                 self.lines.append(f"{t} = {e}")
                 names.append(f"{t} * {t}")
@@ -253,6 +267,8 @@ def generate_scalar_source(plan: Plan, has_extern: bool) -> tuple[str, list[int]
         src.append(f"    s{s} = S[{j}]")
     for k in externs:
         src.append(f"    x{k} = X[{k}]")
+    consts = gens[0].consts  # the same in every variant
+    src.extend(f"    {line}" for line in consts)
     nonlocal_line = f"        nonlocal {', '.join(f's{s}' for s in state)}" if state else None
     for name, lines in bodies:
         src.append(f"    def {name}(u):")

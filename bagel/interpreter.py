@@ -71,7 +71,7 @@ class _Instance:
         weights = [self._p("weight", k, None) for k in ks]
         out = merge(p.merge, self._p("bias", node.id, port), self._p("default", node.id, port),
                     values, weights)
-        return np.broadcast_to(np.asarray(out, dtype=float), (self.owner.n,))
+        return self.owner.as_values(out)
 
     def step(self, inputs: list[np.ndarray], top: bool) -> list[np.ndarray]:
         """Run one step; ``inputs`` are raw external values (top) or merged port values."""
@@ -96,8 +96,7 @@ class _Instance:
                 else:
                     outs = [apply_function(node.type, args)]
             for j, v in enumerate(outs):
-                self.values[(node.id, j)] = np.broadcast_to(np.asarray(v, dtype=float),
-                                                            (self.owner.n,)).copy()
+                self.values[(node.id, j)] = self.owner.as_values(v, copy=True)
         return [self.values[(n.id, 0)] for n in self.graph.output_nodes]
 
 
@@ -122,6 +121,12 @@ class Interpreter:
         self.graph = graph
         with np.errstate(all="ignore"):
             self.root = _Instance(graph, (), self)
+
+    def as_values(self, v, copy: bool = False) -> np.ndarray:
+        """``v`` (a number or an array) as a fresh float array of shape (n,)."""
+        if isinstance(v, np.ndarray) and v.shape == (self.n,) and v.dtype == float:
+            return v.copy() if copy else v
+        return np.full(self.n, v, dtype=float)
 
     def call_extern(self, ext, args: list[np.ndarray]) -> list:
         if self.batch is None:
