@@ -255,7 +255,6 @@ def test_draw_unknown_image_format_is_an_error(capsys, tmp_path):
 
 
 def test_flatten_keeps_the_numbers(capsys, tmp_path):
-    pytest.importorskip("bagel.flatten", reason="bagel.flatten is not there yet")
     target = tmp_path / "flat.yml"
     code, _, _ = run_cli(capsys, "graph", "flatten", LEGS, "-o", target)
     assert code == 0
@@ -264,6 +263,10 @@ def test_flatten_keeps_the_numbers(capsys, tmp_path):
     inputs = np.linspace(-1.0, 1.0, 25)[:, None]
     expected = bagel.load_graph(LEGS).compile().run(inputs)
     np.testing.assert_allclose(flat.compile().run(inputs), expected, rtol=0, atol=1e-12)
+    declared = bagel.ParameterView(bagel.load_graph(LEGS), declared_only=True)
+    flat_declared = bagel.ParameterView(flat, declared_only=True)
+    assert sorted(flat_declared.upper.tolist()) == sorted(declared.upper.tolist())
+    assert sorted(flat_declared.lower.tolist()) == sorted(declared.lower.tolist())
     code, out, _ = run_cli(capsys, "graph", "flatten", LEGS)
     assert code == 0 and out == target.read_text()
 
