@@ -23,11 +23,13 @@ __all__ = ["GraphController"]
 class GraphController:
     """Step a graph with named observations and get named actuator commands.
 
-    Cost per :meth:`step` (measured with ``benchmarks/bench_graph.py``-style timing on this
-    project's 2-core reference machine, shipped ``graphs/easy4_cpg.yml``, 16 outputs, no
-    inputs): see docs/cpg.md, section "Real-time cost"; :attr:`step_seconds_` gives the
-    measured mean of the running controller, so a robot integrator can check the budget of
-    the control period (10 ms for EASY4) on the target machine.
+    Real-time cost, measured for the shipped ``graphs/easy4_cpg.yml`` (16 outputs, 238
+    function nodes, no inputs) on the project's shared 2-core machine, best of 5 x 1000 steps:
+    about 0.10 ms per :meth:`step` with the compiled back-end (0.10 ms for :meth:`step_array`),
+    i.e. about 1 % of EASY4's 10 ms control period; the interpreter back-end takes about
+    17 ms, too slow for real time (docs/cpg.md, "Real-time cost"). :attr:`step_seconds_`
+    gives the mean of the running controller, so an integrator can check the budget on the
+    target machine.
 
     Parameters
     ----------
