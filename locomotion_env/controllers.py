@@ -27,7 +27,7 @@ from .errors import ControllerError, close_matches
 from .robot import RobotModel
 
 __all__ = ["OpenLoop", "BoundController", "bind_controller", "is_graph", "load_graph",
-           "targets_from"]
+           "targets_from", "ControlSource", "ArraySource", "population_sources"]
 
 
 class OpenLoop:
@@ -94,6 +94,156 @@ def targets_from(value: Any, robot: RobotModel, what: str, n: int | None = None)
     return arr
 
 
+class ControlSource:
+    """Open-loop targets produced chunk by chunk (so an aborted episode stops computing them).
+
+    Subclasses implement :meth:`take`.
+    """
+
+    def take(self, n: int) -> tuple[np.ndarray, int, str]:
+        """The next ``n`` control steps.
+
+        Returns
+        -------
+        controls : array, shape (n, n_act)
+        valid : int
+            Number of leading rows that are valid (``n`` unless the controller failed).
+        reason : str
+            Why fewer than ``n`` rows are valid; empty otherwise.
+        """
+        raise NotImplementedError
+
+
+class ArraySource(ControlSource):
+    """A precomputed control sequence, shape (n_steps, n_act)."""
+
+    def __init__(self, controls: np.ndarray, name: str = "sequence", dt: float = 0.01) -> None:
+        self.controls = np.asarray(controls, dtype=float)
+        self.name = name
+        self.dt = dt
+        self.k = 0
+
+    def take(self, n: int) -> tuple[np.ndarray, int, str]:
+        rows = self.controls[self.k:self.k + n]
+        out = np.zeros((n, self.controls.shape[1]))
+        out[: rows.shape[0]] = rows
+        valid = min(_first_invalid(rows), rows.shape[0])
+        reason = ""
+        if valid < n:
+            reason = f"invalid action (non-finite) at t = {(self.k + valid) * self.dt:.3f} s"
+        self.k += n
+        return out, valid, reason
+
+
+class _GraphSource(ControlSource):
+    """Steps a graph one control step at a time, so a fault is located to its step."""
+
+    def __init__(self, ctrl: _GraphController, dt: float) -> None:
+        self.ctrl = ctrl
+        self.dt = dt
+        self.k = 0
+        self.failed = ""
+        ctrl.ev.reset()
+        self._x = np.zeros(len(ctrl.in_idx))
+
+    def take(self, n: int) -> tuple[np.ndarray, int, str]:
+        ctrl = self.ctrl
+        out = np.zeros((n, ctrl.robot.n_act))
+        if self.failed:
+            return out, 0, self.failed
+        x, step, cols = self._x, ctrl.ev.step, ctrl.out_idx
+        for j in range(n):
+            if ctrl.uses_time:
+                x[:] = (self.k + j) * self.dt
+            try:
+                out[j, cols] = step(x)
+            except Exception as exc:  # noqa: BLE001 - a controller fault fails the evaluation
+                self.failed = (f"{ctrl.name} raised {type(exc).__name__}: {exc} "
+                               f"at t = {(self.k + j) * self.dt:.3f} s")
+                self.k += n
+                return out, j, self.failed
+        valid = _first_invalid(out)
+        reason = ""
+        if valid < n:
+            reason = f"invalid action (non-finite) at t = {(self.k + valid) * self.dt:.3f} s"
+            self.failed = reason
+        self.k += n
+        return out, valid, reason
+
+
+class _FunctionSource(ControlSource):
+    def __init__(self, ctrl: _OpenLoopController, dt: float) -> None:
+        self.ctrl = ctrl
+        self.dt = dt
+        self.k = 0
+
+    def take(self, n: int) -> tuple[np.ndarray, int, str]:
+        times = (self.k + np.arange(n)) * self.dt
+        try:
+            out = np.array(targets_from(self.ctrl.ol.fn(times), self.ctrl.robot, self.ctrl.name, n=n),
+                           dtype=float)
+        except Exception as exc:  # noqa: BLE001
+            self.k += n
+            return (np.zeros((n, self.ctrl.robot.n_act)), 0,
+                    f"{self.ctrl.name} raised {type(exc).__name__}: {exc} at t = {times[0]:.3f} s")
+        valid = _first_invalid(out)
+        reason = f"invalid action (non-finite) at t = {(self.k + valid) * self.dt:.3f} s" if valid < n else ""
+        self.k += n
+        return out, valid, reason
+
+
+class _PopulationSource(ControlSource):
+    """One member of a batched graph evaluator; the batch is stepped once per chunk."""
+
+    def __init__(self, shared: dict, index: int) -> None:
+        self.shared = shared
+        self.index = index
+        self.chunk = 0
+
+    def take(self, n: int) -> tuple[np.ndarray, int, str]:
+        sh = self.shared
+        if sh["chunk"] <= self.chunk:
+            ev, in_idx, out_idx, uses_time = sh["ev"], sh["in_idx"], sh["out_idx"], sh["uses_time"]
+            size = sh["size"]
+            x = np.zeros((n, size, len(in_idx)))
+            if uses_time:
+                x[:] = ((sh["k"] + np.arange(n)) * sh["dt"])[:, None, None]
+            block = np.zeros((size, n, sh["n_act"]))
+            try:
+                y = np.asarray(ev.run(x), dtype=float).reshape(n, size, len(out_idx))
+                block[:, :, out_idx] = y.transpose(1, 0, 2)
+                sh["error"] = ""
+            except Exception as exc:  # noqa: BLE001
+                sh["error"] = f"graph raised {type(exc).__name__}: {exc} at t = {sh['k'] * sh['dt']:.3f} s"
+            sh["block"] = block
+            sh["k"] += n
+            sh["chunk"] += 1
+        out = sh["block"][self.index]
+        self.chunk += 1
+        if sh["error"]:
+            return out, 0, sh["error"]
+        valid = _first_invalid(out)
+        reason = ""
+        if valid < n:
+            reason = f"invalid action (non-finite) at t = {(sh['k'] - n + valid) * sh['dt']:.3f} s"
+        return out, valid, reason
+
+
+def population_sources(graph: Any, robot: RobotModel, params: np.ndarray, dt: float) -> list[ControlSource]:
+    """Sources for a population of same-structure open-loop graphs (``params`` rows)."""
+    probe = bind_controller(graph, robot)
+    if not isinstance(probe, _GraphController) or not probe.open_loop:
+        raise ControllerError("population_sources needs an open-loop BAGEL graph")
+    params = np.atleast_2d(np.asarray(params, dtype=float))
+    ev = graph.compile(batch=params.shape[0])
+    ev.set_parameters(params)
+    ev.reset()
+    shared = {"ev": ev, "in_idx": probe.in_idx, "out_idx": probe.out_idx, "uses_time": probe.uses_time,
+              "size": params.shape[0], "n_act": robot.n_act, "dt": dt, "k": 0, "chunk": 0,
+              "block": None, "error": ""}
+    return [_PopulationSource(shared, i) for i in range(params.shape[0])]
+
+
 class BoundController:
     """A controller bound to one robot.
 
@@ -115,6 +265,16 @@ class BoundController:
         """Targets, shape (n_act,), for the observation ``obs`` at ``time`` (s)."""
         raise NotImplementedError
 
+    def source(self, dt: float) -> ControlSource:
+        """A fresh open-loop control source with control period ``dt`` (s).
+
+        Raises
+        ------
+        ControllerError
+            For a closed-loop controller.
+        """
+        raise ControllerError(f"{self.name} is closed-loop; it has no open-loop sequence")
+
     def sequence(self, n_steps: int, dt: float) -> tuple[np.ndarray, int, str]:
         """Open-loop targets for ``n_steps`` control steps of ``dt`` seconds.
 
@@ -126,7 +286,8 @@ class BoundController:
         reason : str
             Why the sequence ends early; empty otherwise.
         """
-        raise ControllerError(f"{self.name} is closed-loop; it has no open-loop sequence")
+        controls, valid, reason = self.source(dt).take(n_steps)
+        return controls, valid, reason
 
 
 def _first_invalid(controls: np.ndarray) -> int:
@@ -171,21 +332,8 @@ class _GraphController(BoundController):
         targets[self.out_idx] = y
         return targets
 
-    def sequence(self, n_steps: int, dt: float) -> tuple[np.ndarray, int, str]:
-        self.ev.reset()
-        controls = np.zeros((n_steps, self.robot.n_act))
-        x = np.zeros(len(self.in_idx))
-        for k in range(n_steps):
-            if self.uses_time:
-                x[:] = k * dt
-            try:
-                y = self.ev.step(x)
-            except Exception as exc:  # noqa: BLE001 - a controller fault fails the evaluation
-                return controls, k, f"{self.name} raised {type(exc).__name__}: {exc} at t = {k * dt:.3f} s"
-            controls[k, self.out_idx] = y
-        end = _first_invalid(controls)
-        reason = f"invalid action (non-finite) at t = {end * dt:.3f} s" if end < n_steps else ""
-        return controls, end, reason
+    def source(self, dt: float) -> ControlSource:
+        return _GraphSource(self, dt)
 
 
 class _BehaviorController(BoundController):
@@ -229,12 +377,8 @@ class _OpenLoopController(BoundController):
     def act(self, time: float, obs: np.ndarray) -> np.ndarray:
         return targets_from(self.ol.fn(np.array([time])), self.robot, self.name, n=1)[0]
 
-    def sequence(self, n_steps: int, dt: float) -> tuple[np.ndarray, int, str]:
-        times = np.arange(n_steps) * dt
-        controls = targets_from(self.ol.fn(times), self.robot, self.name, n=n_steps)
-        end = _first_invalid(controls)
-        reason = f"invalid action (non-finite) at t = {end * dt:.3f} s" if end < n_steps else ""
-        return np.array(controls, dtype=float), end, reason
+    def source(self, dt: float) -> ControlSource:
+        return _FunctionSource(self, dt)
 
 
 def bind_controller(controller: Any, robot: RobotModel) -> BoundController:

@@ -21,7 +21,7 @@ import numpy as np
 from bolero_core.evaluation import EvaluationResult
 
 from .config import EnvConfig, load_env_config
-from .controllers import BoundController, bind_controller, is_graph, load_graph
+from .controllers import BoundController, bind_controller, is_graph, load_graph, population_sources
 from .errors import ControllerError, LocomotionError
 from .fitness import EpisodeMetrics
 from .robot import RobotModel, load_robot
@@ -106,10 +106,8 @@ def run_episode(controller: Any, robot: RobotModel, seed: int | None = None, *,
         raise ControllerError(f"{bound.name} is closed-loop; it cannot take the rollout path")
     if path == "step" or (path == "auto" and not bound.open_loop):
         return _step_episode(bound, robot, seed, record_states)
-    cfg = robot.config
-    controls, end, reason = bound.sequence(cfg.n_control_steps, cfg.control_period)
     start = robot.start_state(seed)[None]
-    return _serial_runner(robot).run(controls[None], start, np.array([end]), [reason],
+    return _serial_runner(robot).run([bound.source(robot.config.control_period)], start,
                                      record_states=record_states)[0]
 
 
@@ -222,8 +220,7 @@ class LocomotionTask:
             try:
                 bound = bind_controller(candidate, robot)
                 if bound.open_loop:
-                    controls, end, reason = bound.sequence(cfg.n_control_steps, cfg.control_period)
-                    batch.append((i, controls, end, reason, robot.start_state(int(seed))))
+                    batch.append((i, bound.source(cfg.control_period), robot.start_state(int(seed))))
                 else:
                     results[i] = _result(_step_episode(bound, robot, int(seed)).metrics(robot))
             except Exception as exc:  # noqa: BLE001 - no exception escapes an evaluation
@@ -235,9 +232,8 @@ class LocomotionTask:
     def _run_open_loop(self, batch, results) -> None:
         robot = self.robot
         try:
-            outcomes = self._batch_runner().run(
-                np.stack([b[1] for b in batch]), np.stack([b[4] for b in batch]),
-                np.array([b[2] for b in batch]), [b[3] for b in batch])
+            outcomes = self._batch_runner().run([b[1] for b in batch],
+                                                np.stack([b[2] for b in batch]))
         except Exception as exc:  # noqa: BLE001
             for b in batch:
                 results[b[0]] = _result(failed_metrics(f"rollout raised {type(exc).__name__}: {exc}"))
@@ -271,31 +267,19 @@ class LocomotionTask:
         robot = self.robot
         cfg = robot.config
         probe = bind_controller(graph, robot)  # checks the names once
-        ev = graph.compile(batch=n)
-        ev.set_parameters(params)
-        ev.reset()
-        in_idx, out_idx = probe.in_idx, probe.out_idx
         if probe.open_loop:
-            controls = np.zeros((n, cfg.n_control_steps, robot.n_act))
-            x = np.zeros((n, len(in_idx)))
-            ends = np.full(n, cfg.n_control_steps)
-            reasons = [""] * n
-            for k in range(cfg.n_control_steps):
-                if probe.uses_time:
-                    x[:] = k * cfg.control_period
-                y = np.asarray(ev.step(x), dtype=float).reshape(n, len(out_idx))
-                controls[:, k, out_idx] = y
-            for i in range(n):
-                bad = ~np.isfinite(controls[i]).all(axis=1)
-                if bad.any():
-                    ends[i] = int(np.argmax(bad))
-                    reasons[i] = f"invalid action (non-finite) at t = {ends[i] * cfg.control_period:.3f} s"
-            batch = [(i, controls[i], ends[i], reasons[i], robot.start_state(int(seeds[i])))
-                     for i in range(n)]
+            try:
+                sources = population_sources(graph, robot, params, cfg.control_period)
+            except LocomotionError:
+                raise
+            batch = [(i, sources[i], robot.start_state(int(seeds[i]))) for i in range(n)]
             results: list[EvaluationResult | None] = [None] * n
             self._run_open_loop(batch, results)
             return results  # type: ignore[return-value]
-        return self._closed_loop_population(ev, in_idx, out_idx, seeds)
+        ev = graph.compile(batch=n)
+        ev.set_parameters(params)
+        ev.reset()
+        return self._closed_loop_population(ev, probe.in_idx, probe.out_idx, seeds)
 
     def _closed_loop_population(self, ev, in_idx, out_idx, seeds) -> list[EvaluationResult]:
         robot = self.robot

@@ -3,7 +3,7 @@
 One ``step`` is one control period (10 ms by default). The per-step reward follows the
 paper's terms, computed from the physics steps of the control period:
 
-``r = dx - 0.01 * (theta + rho) * dt - slip * dt - 0.1 * (|roll| + |pitch|) * dt``
+``r = dx - 0.01 * (theta + rho) * dt - 0.1 * slip * dt - 0.1 * (|roll| + |pitch|) * dt``
 
 with ``dx`` the forward progress of the torso (m), ``theta`` and ``rho`` the mean motor
 torque and joint load (Nm), ``slip`` the summed horizontal speed of feet that touch the
@@ -32,6 +32,7 @@ __all__ = ["Easy4Env", "ENV_ID", "register_gym"]
 
 ENV_ID = "bolero/Easy4-v0"
 EFFORT_WEIGHT = 0.01
+SLIP_WEIGHT = 0.1
 TILT_WEIGHT = 0.1
 COLLISION_REWARD = -1.0
 
@@ -98,7 +99,7 @@ class Easy4Env(gymnasium.Env):
         if sig is not None and len(sig) and t0 >= scored_from - 1e-9:
             reward = ((x - self._x)
                       - EFFORT_WEIGHT * float(np.mean(sig.torque_mean + sig.load_mean)) * dt
-                      - float(np.mean(sig.slip_num)) * dt
+                      - SLIP_WEIGHT * float(np.mean(sig.slip_num)) * dt
                       - TILT_WEIGHT * float(np.mean(np.abs(sig.roll) + np.abs(sig.pitch))) * dt)
         self._x = x
         terminated = truncated = False

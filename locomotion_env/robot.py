@@ -20,7 +20,8 @@ from .config import EnvConfig, resolve_scene_path
 from .errors import RobotModelError, close_matches
 from .signals import SensorLayout
 
-__all__ = ["RobotModel", "load_robot", "parse_mjcf", "SENSOR_NAMES", "observation_names"]
+__all__ = ["RobotModel", "load_robot", "parse_mjcf", "SENSOR_NAMES", "observation_names",
+           "FOOT_CONTACT_BAND"]
 
 #: Sensor name patterns the environment reads ({actuator}, {joint}, {body} = the
 #: evaluation body, {foot} = a foot geom). Missing ones are added when loading.
@@ -36,6 +37,9 @@ SENSOR_NAMES = {
     "foot_pos": "{foot}_pos",             # framepos of the foot geom (only with FootPosZ)
     "ground": "ground_contacts",          # contacts of the robot subtree with the world body
 }
+
+#: Contact gap (m) given to foot geoms that have no margin or gap, for steady contact sensing.
+FOOT_CONTACT_BAND = 0.001
 
 _STATE = mujoco.mjtState
 _FULL = _STATE.mjSTATE_FULLPHYSICS
@@ -338,6 +342,11 @@ def _instrument(spec, alone, config, body, actuators, joints) -> None:
     add(SENSOR_NAMES["gyro"].format(body=body), S.mjSENS_GYRO, Obj.mjOBJ_SITE, imu)
     found = [1, 0, 1]  # data="found", reduce none, num 1
     for foot in config.feet:
+        geom = spec.geom(foot)
+        if geom is not None and geom.margin == 0 and geom.gap == 0:
+            # report contacts within 1 mm (inactive, no force: margin stays 0): a resting foot's
+            # contact flag would otherwise flicker with sub-millimetre bouncing
+            geom.gap = FOOT_CONTACT_BAND
         add(SENSOR_NAMES["foot_contact"].format(foot=foot), S.mjSENS_CONTACT, Obj.mjOBJ_GEOM, foot,
             Obj.mjOBJ_BODY, "world", found)
         add(SENSOR_NAMES["foot_vel"].format(foot=foot), S.mjSENS_FRAMELINVEL, Obj.mjOBJ_GEOM, foot)

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 import os
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import mujoco
@@ -293,14 +294,22 @@ class StepSimulator:
 
 
 class RolloutRunner:
-    """Simulates many open-loop control sequences with threaded ``mujoco.rollout``.
+    """Simulates many open-loop controllers with threaded ``mujoco.rollout``.
+
+    The episodes advance together in chunks of :data:`CHUNK_SECONDS`; the controls of a
+    chunk are taken from each controller's :class:`~locomotion_env.controllers.ControlSource`
+    just before it is simulated, so an episode that has ended stops costing both physics
+    and controller time. With ``nthread`` > 0 the controls of the next chunk are
+    computed while the rollout threads simulate the current one (``mujoco.rollout``
+    releases the GIL).
 
     Parameters
     ----------
     robot : RobotModel
         The model to simulate.
     nthread : int, optional
-        Threads of the rollout pool (default: the number of CPUs; 0 runs on the caller).
+        Threads of the rollout pool (default: the number of CPUs; 0 runs everything on
+        the calling thread, with no overlap).
     """
 
     def __init__(self, robot: RobotModel, nthread: int | None = None) -> None:
@@ -308,25 +317,37 @@ class RolloutRunner:
         self.nthread = (os.cpu_count() or 1) if nthread is None else int(nthread)
         self._rollout = mj_rollout.Rollout(nthread=self.nthread)
         self._data = [mujoco.MjData(robot.model) for _ in range(max(1, self.nthread))]
+        self._executor: ThreadPoolExecutor | None = None
 
     def close(self) -> None:
-        """Stop the thread pool."""
+        """Stop the thread pools."""
         self._rollout.close()
+        if self._executor is not None:
+            self._executor.shutdown()
+            self._executor = None
 
-    def run(self, controls: np.ndarray, start_states: np.ndarray, ends: np.ndarray | None = None,
-            end_reasons: list[str] | None = None, record_states: bool = False) -> list[Outcome]:
+    def _simulate(self, states: np.ndarray, controls: np.ndarray):
+        return self._rollout.rollout(self.robot.model, self._data, states, controls)
+
+    def _gather(self, sources, idx: list[int], n: int):
+        controls = np.zeros((len(idx), n, self.robot.n_act))
+        valid = np.full(len(idx), n, dtype=int)
+        reasons = [""] * len(idx)
+        for j, i in enumerate(idx):
+            u, v, reason = sources[i].take(n)
+            controls[j, :v] = u[:v]
+            valid[j], reasons[j] = v, reason
+        return controls, valid, reasons
+
+    def run(self, sources, start_states: np.ndarray, record_states: bool = False) -> list[Outcome]:
         """Simulate a batch of episodes.
 
         Parameters
         ----------
-        controls : array, shape (n_batch, n_control_steps, n_act)
-            Joint targets of every control step.
+        sources : sequence of ControlSource, or array of shape (n_batch, n_control_steps, n_act)
+            Where each episode's joint targets come from (a fresh source per episode).
         start_states : array, shape (n_batch, n_state)
             Full-physics start states.
-        ends : array of int, shape (n_batch,), optional
-            Control step at which each sequence becomes invalid (default: none does).
-        end_reasons : list of str, optional
-            Failure text of each invalid end.
         record_states : bool
             Keep every step's state in the outcomes.
 
@@ -334,36 +355,50 @@ class RolloutRunner:
         -------
         outcomes : list of Outcome
         """
+        from .controllers import ArraySource
+
         robot = self.robot
         cfg = robot.config
-        n_batch, n_ctrl, nu = controls.shape
-        if n_ctrl != cfg.n_control_steps or nu != robot.n_act:
-            raise ValueError(f"controls must have shape (n, {cfg.n_control_steps}, {robot.n_act}), "
-                             f"got {controls.shape}")
-        nsub = cfg.n_substeps
-        ends = np.full(n_batch, n_ctrl, dtype=int) if ends is None else np.asarray(ends, dtype=int)
-        reasons = end_reasons or [""] * n_batch
+        if isinstance(sources, np.ndarray):
+            if sources.ndim != 3 or sources.shape[2] != robot.n_act:
+                raise ValueError(f"controls must have shape (n, n_steps, {robot.n_act}), "
+                                 f"got {sources.shape}")
+            sources = [ArraySource(u, dt=cfg.control_period) for u in sources]
+        n_batch = len(sources)
+        n_ctrl, nsub = cfg.n_control_steps, cfg.n_substeps
         recs = [_Recorder(robot, record_states) for _ in range(n_batch)]
-        state = np.array(start_states, dtype=float, copy=True)
-        active = [i for i in range(n_batch) if ends[i] > 0]
-        for i in range(n_batch):
-            if ends[i] <= 0:
-                recs[i].fail(reasons[i])
+        state = np.array(start_states, dtype=float, copy=True).reshape(n_batch, robot.n_state)
         chunk = max(1, int(round(CHUNK_SECONDS / cfg.control_period)))
-        for c0 in range(0, n_ctrl, chunk):
-            if not active:
-                break
+        overlap = self.nthread > 0
+        if overlap and self._executor is None:
+            self._executor = ThreadPoolExecutor(max_workers=1, thread_name_prefix="rollout")
+        active = list(range(n_batch))
+        c0 = 0
+        pending = self._gather(sources, active, min(chunk, n_ctrl)) if n_batch else None
+        while active and c0 < n_ctrl:
             c1 = min(n_ctrl, c0 + chunk)
-            block = controls[active, c0:c1]
-            block = np.where(np.isfinite(block), block, 0.0)  # rows past an invalid end are unused
-            u = np.ascontiguousarray(np.repeat(block, nsub, axis=1))
-            out_state, out_sens = self._rollout.rollout(robot.model, self._data, state[active], u)
-            still = []
+            controls, valid, reasons = pending
+            u = np.repeat(controls, nsub, axis=1)
+            if overlap:
+                future = self._executor.submit(self._simulate, state[active], u)
+                ahead = (self._gather(sources, active, min(chunk, n_ctrl - c1))
+                         if c1 < n_ctrl else None)
+                out_state, out_sens = future.result()
+            else:
+                out_state, out_sens = self._simulate(state[active], u)
+                ahead = None
+            still, rows = [], []
             for j, i in enumerate(active):
-                limit = (ends[i] - c0) * nsub
-                done = recs[i].add(out_state[j], out_sens[j], limit, reasons[i])
+                done = recs[i].add(out_state[j], out_sens[j], int(valid[j]) * nsub, reasons[j])
                 state[i] = out_state[j, -1]
                 if not done:
                     still.append(i)
+                    rows.append(j)
+            if c1 < n_ctrl and still:
+                if ahead is None:
+                    pending = self._gather(sources, still, min(chunk, n_ctrl - c1))
+                else:
+                    pending = (ahead[0][rows], ahead[1][rows], [ahead[2][j] for j in rows])
             active = still
+            c0 = c1
         return [r.outcome() for r in recs]

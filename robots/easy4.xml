@@ -6,7 +6,10 @@
 
   <!-- 2 ms physics step, 5 steps per 10 ms control period; fitness values are only comparable at one
        timestep. Pyramidal friction cone with impratio 10: see README.md "Contacts". -->
-  <option timestep="0.002" integrator="implicitfast" cone="pyramidal" impratio="10"/>
+  <option timestep="0.002" integrator="implicitfast" cone="pyramidal" impratio="10">
+    <!-- no solver warm start: the state vector then captures the simulation completely -->
+    <flag warmstart="disable"/>
+  </option>
 
   <default>
     <default class="easy4">
@@ -28,7 +31,9 @@
           <geom type="box" contype="1" conaffinity="0"/>
         </default>
         <default class="foot">
-          <geom type="sphere" size="0.025"/>
+          <!-- gap 1 mm: contacts within 1 mm of the ground are reported (steady contact
+               sensing) but produce no force (margin 0), so the physics does not change -->
+          <geom type="sphere" size="0.025" gap="0.001"/>
         </default>
       </default>
       <default class="sensor_site">
@@ -73,13 +78,13 @@
             <inertial pos="0 0 -0.075" mass="0.25" diaginertia="4.7e-4 4.7e-4 5e-5"/>
             <joint name="fl_hip_pitch" axis="0 -1 0"/>
             <site name="fl_hip_pitch_frame" class="sensor_site"/>
-            <geom class="collision" type="capsule" fromto="0 0 0 0 0 -0.15" size="0.02"/>
+            <geom name="fl_thigh" class="collision" type="capsule" fromto="0 0 0 0 0 -0.15" size="0.02"/>
             <geom class="visual" type="capsule" fromto="0 0 0 0 0 -0.15" size="0.02" material="leg"/>
             <body name="fl_lower_leg" pos="0 0 -0.15">
               <inertial pos="0 0 -0.044" mass="0.29" diaginertia="6e-4 6e-4 4e-5"/>
               <joint name="fl_knee" axis="0 1 0"/>
               <site name="fl_knee_frame" class="sensor_site"/>
-              <geom class="collision" type="capsule" fromto="0 0 0 0 0 -0.17" size="0.015"/>
+              <geom name="fl_shank" class="collision" type="capsule" fromto="0 0 0 0 0 -0.17" size="0.015"/>
               <geom class="visual" type="capsule" fromto="0 0 0 0 0 -0.17" size="0.015" material="leg"/>
               <geom class="visual" type="cylinder" size="0.025 0.02" euler="1.5708 0 0" material="motor"/>
               <geom name="fl_foot" class="foot" pos="0 0 -0.2"/>
@@ -103,13 +108,13 @@
             <inertial pos="0 0 -0.075" mass="0.25" diaginertia="4.7e-4 4.7e-4 5e-5"/>
             <joint name="fr_hip_pitch" axis="0 -1 0"/>
             <site name="fr_hip_pitch_frame" class="sensor_site"/>
-            <geom class="collision" type="capsule" fromto="0 0 0 0 0 -0.15" size="0.02"/>
+            <geom name="fr_thigh" class="collision" type="capsule" fromto="0 0 0 0 0 -0.15" size="0.02"/>
             <geom class="visual" type="capsule" fromto="0 0 0 0 0 -0.15" size="0.02" material="leg"/>
             <body name="fr_lower_leg" pos="0 0 -0.15">
               <inertial pos="0 0 -0.044" mass="0.29" diaginertia="6e-4 6e-4 4e-5"/>
               <joint name="fr_knee" axis="0 1 0"/>
               <site name="fr_knee_frame" class="sensor_site"/>
-              <geom class="collision" type="capsule" fromto="0 0 0 0 0 -0.17" size="0.015"/>
+              <geom name="fr_shank" class="collision" type="capsule" fromto="0 0 0 0 0 -0.17" size="0.015"/>
               <geom class="visual" type="capsule" fromto="0 0 0 0 0 -0.17" size="0.015" material="leg"/>
               <geom class="visual" type="cylinder" size="0.025 0.02" euler="1.5708 0 0" material="motor"/>
               <geom name="fr_foot" class="foot" pos="0 0 -0.2"/>
@@ -133,13 +138,13 @@
             <inertial pos="0 0 -0.075" mass="0.25" diaginertia="4.7e-4 4.7e-4 5e-5"/>
             <joint name="rl_hip_pitch" axis="0 -1 0"/>
             <site name="rl_hip_pitch_frame" class="sensor_site"/>
-            <geom class="collision" type="capsule" fromto="0 0 0 0 0 -0.15" size="0.02"/>
+            <geom name="rl_thigh" class="collision" type="capsule" fromto="0 0 0 0 0 -0.15" size="0.02"/>
             <geom class="visual" type="capsule" fromto="0 0 0 0 0 -0.15" size="0.02" material="leg"/>
             <body name="rl_lower_leg" pos="0 0 -0.15">
               <inertial pos="0 0 -0.044" mass="0.29" diaginertia="6e-4 6e-4 4e-5"/>
               <joint name="rl_knee" axis="0 1 0"/>
               <site name="rl_knee_frame" class="sensor_site"/>
-              <geom class="collision" type="capsule" fromto="0 0 0 0 0 -0.17" size="0.015"/>
+              <geom name="rl_shank" class="collision" type="capsule" fromto="0 0 0 0 0 -0.17" size="0.015"/>
               <geom class="visual" type="capsule" fromto="0 0 0 0 0 -0.17" size="0.015" material="leg"/>
               <geom class="visual" type="cylinder" size="0.025 0.02" euler="1.5708 0 0" material="motor"/>
               <geom name="rl_foot" class="foot" pos="0 0 -0.2"/>
@@ -163,13 +168,13 @@
             <inertial pos="0 0 -0.075" mass="0.25" diaginertia="4.7e-4 4.7e-4 5e-5"/>
             <joint name="rr_hip_pitch" axis="0 -1 0"/>
             <site name="rr_hip_pitch_frame" class="sensor_site"/>
-            <geom class="collision" type="capsule" fromto="0 0 0 0 0 -0.15" size="0.02"/>
+            <geom name="rr_thigh" class="collision" type="capsule" fromto="0 0 0 0 0 -0.15" size="0.02"/>
             <geom class="visual" type="capsule" fromto="0 0 0 0 0 -0.15" size="0.02" material="leg"/>
             <body name="rr_lower_leg" pos="0 0 -0.15">
               <inertial pos="0 0 -0.044" mass="0.29" diaginertia="6e-4 6e-4 4e-5"/>
               <joint name="rr_knee" axis="0 1 0"/>
               <site name="rr_knee_frame" class="sensor_site"/>
-              <geom class="collision" type="capsule" fromto="0 0 0 0 0 -0.17" size="0.015"/>
+              <geom name="rr_shank" class="collision" type="capsule" fromto="0 0 0 0 0 -0.17" size="0.015"/>
               <geom class="visual" type="capsule" fromto="0 0 0 0 0 -0.17" size="0.015" material="leg"/>
               <geom class="visual" type="cylinder" size="0.025 0.02" euler="1.5708 0 0" material="motor"/>
               <geom name="rr_foot" class="foot" pos="0 0 -0.2"/>

@@ -1,0 +1,142 @@
+"""The EASY4-like MJCF: facts of DESIGN.md section 5, standing, servo limits, every scene steps."""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+import pytest
+from loco_helpers import ROBOTS, constant
+
+import locomotion_env as le
+
+LEGS = ("fl", "fr", "rl", "rr")
+JOINTS = ("hip_yaw", "hip_roll", "hip_pitch", "knee")
+NO_LOAD_SPEED = 1.047  # rad/s
+MAX_TORQUE = 5.0  # Nm
+
+
+@pytest.fixture(scope="module")
+def model() -> mujoco.MjModel:
+    return mujoco.MjModel.from_xml_path(str(ROBOTS / "scene.xml"))
+
+
+def _home(model) -> mujoco.MjData:
+    data = mujoco.MjData(model)
+    mujoco.mj_resetDataKeyframe(model, data, model.key("home").id)
+    mujoco.mj_forward(model, data)
+    return data
+
+
+@pytest.mark.parametrize("path", sorted(ROBOTS.glob("*.xml")), ids=lambda p: p.name)
+def test_every_scene_steps_without_warnings(path):
+    m = mujoco.MjModel.from_xml_path(str(path))
+    d = mujoco.MjData(m)
+    key = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_KEY, "home")
+    if key >= 0:
+        mujoco.mj_resetDataKeyframe(m, d, key)
+    mujoco.mj_step(m, d, 500)
+    assert [w.number for w in d.warning] == [0] * len(d.warning), path.name
+    assert np.isfinite(d.qpos).all() and np.isfinite(d.qvel).all()
+
+
+def test_names_and_order(model):
+    expected = [f"{leg}_{j}" for leg in LEGS for j in JOINTS]
+    assert [model.actuator(i).name for i in range(model.nu)] == expected
+    for i, name in enumerate(expected):
+        assert model.joint(model.actuator_trnid[i, 0]).name == name
+    for leg in LEGS:
+        assert model.geom(f"{leg}_foot").size[0] == pytest.approx(0.025)
+    assert model.body("torso").mass[0] == pytest.approx(2.5)
+
+
+def test_mass_and_angles_in_radians(model):
+    assert model.body("torso").subtreemass[0] == pytest.approx(4.66, abs=0.05)
+    hinges = model.jnt_type == mujoco.mjtJoint.mjJNT_HINGE
+    np.testing.assert_allclose(model.jnt_range[hinges], [[-np.pi, np.pi]] * 16, atol=1e-4)
+
+
+def test_hips_are_0375_above_ground_at_the_zero_pose(model):
+    d = _home(model)
+    assert np.all(d.qpos[7:] == 0)
+    for leg in LEGS:
+        assert d.site(f"{leg}_hip").xpos[2] == pytest.approx(0.375, abs=1e-9)
+        foot = d.geom(f"{leg}_foot")
+        assert foot.xpos[2] - 0.025 == pytest.approx(0.0, abs=1e-9)  # sphere touches z = 0
+    np.testing.assert_allclose([abs(d.site(f"{leg}_hip").xpos[:2]) for leg in LEGS],
+                               [[0.2, 0.175]] * 4, atol=1e-9)
+
+
+def _foot(model, qpos: dict[str, float], leg: str) -> np.ndarray:
+    d = _home(model)
+    for name, value in qpos.items():
+        d.joint(name).qpos[0] = value
+    mujoco.mj_kinematics(model, d)
+    return d.geom(f"{leg}_foot").xpos.copy()
+
+
+@pytest.mark.parametrize("leg", LEGS)
+def test_joint_sign_conventions(model, leg):
+    """Positive hip pitch swings the foot forward, positive knee bends it backward and up,
+    positive hip roll moves it outward, positive hip yaw turns a forward foot outward."""
+    zero = _foot(model, {}, leg)
+    outward = 1.0 if leg[1] == "l" else -1.0
+    pitch = _foot(model, {f"{leg}_hip_pitch": 0.3}, leg)
+    assert pitch[0] > zero[0] + 0.05
+    knee = _foot(model, {f"{leg}_knee": 0.3}, leg)
+    assert knee[0] < zero[0] - 0.03 and knee[2] > zero[2]
+    roll = _foot(model, {f"{leg}_hip_roll": 0.3}, leg)
+    assert (roll[1] - zero[1]) * outward > 0.05
+    forward = _foot(model, {f"{leg}_hip_pitch": 0.5}, leg)
+    yawed = _foot(model, {f"{leg}_hip_pitch": 0.5, f"{leg}_hip_yaw": 0.3}, leg)
+    assert (yawed[1] - forward[1]) * outward > 0.02
+
+
+def test_stands_for_5_s_under_a_zero_command():
+    cfg = le.EnvConfig.from_mapping({"MaxTime": 5000})
+    robot = le.load_robot(cfg)
+    out = le.run_episode(constant(robot), robot)
+    m = out.metrics(robot)
+    assert not m.collided and not m.failed and m.duration_s == pytest.approx(5.0)
+    s = out.signals
+    assert s.z.min() > 0.37
+    assert np.abs(s.roll).max() < 0.01 and np.abs(s.pitch).max() < 0.01
+    assert abs(m.p_x) < 1e-3
+    assert s.contacts.all()  # all four feet stay down
+
+
+def _welded_leg_model() -> mujoco.MjModel:
+    spec = mujoco.MjSpec.from_file(str(ROBOTS / "easy4.xml"))
+    torso = spec.body("torso")
+    spec.delete(spec.joint("root"))
+    torso.pos = [0, 0, 1.0]  # hanging in the air: the legs swing freely
+    spec.delete(spec.key("home"))
+    return spec.compile()
+
+
+def _swing(model, targets_at) -> tuple[float, float]:
+    d = mujoco.MjData(model)
+    dof = model.jnt_dofadr[model.actuator_trnid[:, 0]]
+    speed = torque = 0.0
+    for k in range(int(6.0 / model.opt.timestep)):
+        d.ctrl[:] = targets_at(k * model.opt.timestep)
+        mujoco.mj_step(model, d)
+        speed = max(speed, float(np.abs(d.qvel[dof]).max()))
+        torque = max(torque, float(np.abs(d.actuator_force).max()))
+    return speed, torque
+
+
+@pytest.mark.parametrize("joint", [*JOINTS, "all"])
+def test_free_swing_respects_speed_and_torque_limits(joint):
+    """Large steps (+-1.2 rad every second) with the torso held in the air."""
+    model = _welded_leg_model()
+    mask = np.array([joint == "all" or model.actuator(i).name.endswith(joint)
+                     for i in range(model.nu)], dtype=float)
+
+    def targets(t):
+        return mask * (1.2 if int(t) % 2 == 0 else -1.2)
+
+    speed, torque = _swing(model, targets)
+    assert torque <= MAX_TORQUE + 1e-9
+    assert torque > 0.99 * MAX_TORQUE  # the steps do saturate the motors
+    assert speed <= 1.05 * NO_LOAD_SPEED
+    assert speed > 0.9 * NO_LOAD_SPEED  # and reach the speed limit
