@@ -94,3 +94,17 @@ def test_flatten_keeps_outputs(seed):
     again = bagel.Graph.from_yaml_string(flat.to_yaml_string())
     np.testing.assert_array_equal(again.compile(backend="compiled").run(xs),
                                   flat.compile(backend="compiled").run(xs))
+
+
+@pytest.mark.slow
+@settings(max_examples=400, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(SEEDS)
+def test_backends_and_flatten_agree_on_bigger_graphs(seed):
+    rng = np.random.default_rng(seed)
+    graph = random_graph(rng, max_hidden=12)
+    xs = random_inputs(rng, 10, (len(graph.input_names),))
+    ref = graph.compile(backend="interpreter").run(xs)
+    assert_close(graph.compile().run(xs), ref)
+    flat = bagel.flatten(graph)
+    np.testing.assert_array_equal(flat.compile(backend="interpreter").run(xs), ref)
+    assert_close(flat.compile(batch=2).run(np.repeat(xs[:, None], 2, axis=1))[:, 1], ref)
