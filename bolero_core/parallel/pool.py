@@ -197,10 +197,11 @@ class ProcessPoolEvaluator(Evaluator):
             self._workers.append(_Worker(self._ctx, self._task_bytes, self.failure_fitness))
             self.stats.worker_starts += 1
 
-    def _replace(self, worker: _Worker) -> None:
+    def _replace(self, worker: _Worker, refill: bool = True) -> None:
         worker.kill()
         self._workers.remove(worker)
-        self._fill()
+        if refill:
+            self._fill()
 
     # -- batches ---------------------------------------------------------------------------
 
@@ -211,6 +212,7 @@ class ProcessPoolEvaluator(Evaluator):
         if not candidates:
             return []
         candidates = list(candidates)
+        self._fill()
         ledger = Ledger(
             n=len(candidates), chunk_size=self._chunk(len(candidates)), timeout=self.timeout,
             retries=self.retries, max_losses=self.max_worker_losses,
@@ -221,9 +223,10 @@ class ProcessPoolEvaluator(Evaluator):
                 self._dispatch(ledger, candidates, seeds)
                 self._poll(ledger, None)
         except BaseException:
-            # Results of the interrupted batch must not leak into the next one.
+            # Results of the interrupted batch must not leak into the next one; the next
+            # map starts replacements (none are started for a Ctrl-C that ends the run).
             for worker in [w for w in self._workers if w.job is not None]:
-                self._replace(worker)
+                self._replace(worker, refill=False)
             raise
         return list(ledger.results)
 
@@ -318,4 +321,7 @@ class ProcessPoolEvaluator(Evaluator):
 
     def __del__(self) -> None:
         if not getattr(self, "_closed", True):
-            self.close()
+            try:
+                self.close()
+            except Exception:  # at interpreter exit the pipes may be gone already
+                pass

@@ -148,3 +148,24 @@ def test_close_stops_the_workers():
     assert not any(p.is_alive() for p in processes)
     with pytest.raises(ParallelError, match="closed"):
         ev.map([1.0], [1])
+
+
+def test_an_interrupted_batch_leaves_no_stale_results(tmp_path):
+    def interrupt(signum, frame):
+        raise KeyboardInterrupt
+
+    task = ProbeTask(tmp_path, hang_on=1.0, hang_seconds=60.0)
+    with ProcessPoolEvaluator(task, n_workers=2) as ev:
+        previous = signal.signal(signal.SIGALRM, interrupt)
+        try:
+            signal.setitimer(signal.ITIMER_REAL, 0.5)
+            with pytest.raises(KeyboardInterrupt):
+                ev.map([0.0, 1.0, 2.0, 3.0], [0, 1, 2, 3])
+        finally:
+            signal.setitimer(signal.ITIMER_REAL, 0)
+            signal.signal(signal.SIGALRM, previous)
+        hung_pids = set(started_pids(tmp_path, 1.0))
+        assert len(ev._workers) < 2  # the busy, hung worker was stopped, not kept
+        results = ev.map([4.0, 5.0], [4, 5])
+        assert fitnesses(results) == expected([4.0, 5.0], [4, 5])
+        assert not hung_pids & set(ev.worker_pids())
