@@ -279,6 +279,15 @@ class BatchProgram:
             self._step = self._make(self._table, self.V, self.U, self.M, self.E, self.K,
                                     self.externs)
 
+    def get_state(self) -> tuple:
+        """Stored values and the extern objects (for pickling)."""
+        return self.V.copy(), self.externs
+
+    def set_state(self, state: tuple) -> None:
+        values, self.externs = state
+        np.copyto(self.V, values)
+        self.set_table(self._table, _init=True)
+
     def reset(self) -> None:
         self.V.fill(0.0)
         for ext in self.externs.values():

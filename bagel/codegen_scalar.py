@@ -334,6 +334,14 @@ class ScalarProgram:
         for ext in self.externs.values():
             ext.reset()
 
+    def get_state(self) -> tuple:
+        """Values carried to the next step and the extern objects (for pickling)."""
+        return list(self._get_state()), self.externs
+
+    def set_state(self, state: tuple) -> None:
+        values, self.externs = state
+        self._build(list(values))
+
     def set_table(self, table: list) -> None:
         self._table = [float(x) for x in table]
         for k, ext in self.externs.items():

@@ -81,7 +81,6 @@ class Evaluator:
         self._view_lower, self._view_upper = view.lower, view.upper
         self.parameter_names = list(view.names)
         self._view_index = np.array([self._full.index(n) for n in view.names], dtype=int)
-        self._view = view
         self._engine = self._make_engine()
 
     def _make_engine(self):
@@ -98,6 +97,23 @@ class Evaluator:
         from .codegen_batch import BatchProgram
 
         return BatchProgram(self.graph, self.batch, self._table)
+
+    # ------------------------------------------------------------------ pickling
+    def __getstate__(self) -> dict:
+        # generated code cannot be pickled: keep what rebuilds it, and the run state
+        state = {k: v for k, v in self.__dict__.items() if k != "_engine"}
+        if self.backend == "interpreter":
+            state["_engine"] = self._engine
+        else:
+            state["_engine_state"] = self._engine.get_state()
+        return state
+
+    def __setstate__(self, state: dict) -> None:
+        engine_state = state.pop("_engine_state", None)
+        self.__dict__.update(state)
+        if "_engine" not in state:
+            self._engine = self._make_engine()
+            self._engine.set_state(engine_state)
 
     # --------------------------------------------------------------- properties
     @property

@@ -48,7 +48,7 @@ def compose(text: str, source: str) -> yaml.Node | None:
         ``source:line: YAML syntax error: ...`` for malformed text.
     """
     try:
-        return yaml.compose(text, Loader=yaml.SafeLoader)
+        return yaml.compose(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         line = mark.line + 1 if mark is not None else 1

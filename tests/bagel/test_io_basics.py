@@ -50,3 +50,17 @@ def test_subgraph_instances_have_own_state(bagel_data, backend):
     out = [ev.step([1.0]).tolist() for _ in range(3)]
     # a: plain accumulator of x; b: accumulates 2x + 0.5; b_echo passes 2x + 0.5 at once
     assert out == [[1.0, 2.5, 2.5], [2.0, 5.0, 2.5], [3.0, 7.5, 2.5]]
+
+
+@pytest.mark.parametrize("backend, batch", [("interpreter", None), ("compiled", None),
+                                            ("compiled", 2)])
+def test_evaluators_pickle_with_their_state(bagel_data, backend, batch):
+    import pickle
+
+    graph = bagel.load_graph(bagel_data / "two_counters.yml")
+    ev = graph.compile(batch=batch, backend=backend)
+    ev.step([1.0])
+    ev.step([1.0])
+    clone = pickle.loads(pickle.dumps(ev))
+    np.testing.assert_array_equal(clone.step([1.0]), ev.step([1.0]))
+    assert clone.output_names == ev.output_names
