@@ -1,0 +1,95 @@
+"""Bayesian optimization through scikit-optimize (optional dependency)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..errors import BoleroError
+from .base import Optimizer
+from .validation import check_feedback, check_random_state
+
+__all__ = ["SkOptOptimizer", "MissingDependencyError"]
+
+
+class MissingDependencyError(BoleroError, ImportError):
+    """An optional package is not installed; the message gives the install command."""
+
+
+def _import_skopt():
+    try:
+        import skopt
+    except ImportError as exc:
+        raise MissingDependencyError(
+            "SkOptOptimizer needs scikit-optimize: pip install scikit-optimize") from exc
+    return skopt
+
+
+class SkOptOptimizer(Optimizer):
+    """Bayesian optimization with :class:`skopt.Optimizer` (ask/tell).
+
+    Parameters
+    ----------
+    dimensions : list, optional
+        Search space, one entry per parameter: a ``(low, high)`` tuple or a
+        skopt ``Dimension``. Default: ``(-5.0, 5.0)`` for every parameter.
+    base_estimator : str or regressor, optional (default: 'GP')
+        Surrogate model: 'GP', 'RF', 'ET', 'GBRT' or a skopt-compatible regressor.
+    maximize : bool, optional (default: True)
+        Feedback is a reward (True) or a cost (False).
+    n_random_starts : int, optional (default: 10)
+        Random evaluations before the surrogate is used.
+    acq_func : str, optional (default: 'LCB')
+        Acquisition function: 'LCB', 'EI', 'PI' or 'gp_hedge'.
+    acq_optimizer : str, optional (default: 'lbfgs')
+        'sampling' or 'lbfgs'.
+    random_state : int or numpy.random.Generator, optional
+        Seed; a Generator is turned into an integer seed for skopt.
+    """
+
+    def __init__(self, dimensions=None, base_estimator="GP", maximize: bool = True,
+                 n_random_starts: int = 10, acq_func: str = "LCB", acq_optimizer: str = "lbfgs",
+                 random_state=None) -> None:
+        self.dimensions = dimensions
+        self.base_estimator = base_estimator
+        self.maximize = maximize
+        self.n_random_starts = n_random_starts
+        self.acq_func = acq_func
+        self.acq_optimizer = acq_optimizer
+        self.random_state = random_state
+
+    def init(self, n_params: int) -> None:
+        skopt = _import_skopt()
+        dimensions = self.dimensions or [(-5.0, 5.0)] * n_params
+        if len(dimensions) != n_params:
+            raise ValueError(f"Number of dimensions ({n_params}) does not match the search "
+                             f"space ({len(dimensions)} dimensions)")
+        seed = int(check_random_state(self.random_state).integers(2**31 - 1))
+        self.opt_ = skopt.Optimizer(
+            dimensions, base_estimator=self.base_estimator,
+            n_initial_points=int(self.n_random_starts), acq_func=self.acq_func,
+            acq_optimizer=self.acq_optimizer, random_state=seed)
+        self.n_params_ = n_params
+        self.best_params_ = None
+        self.best_reward_ = -np.inf
+        self.params_ = None
+
+    def get_next_parameters(self, params: np.ndarray) -> None:
+        self.params_ = np.asarray(self.opt_.ask(), dtype=float)
+        params[:] = self.params_
+
+    def set_evaluation_feedback(self, feedbacks) -> None:
+        reward = check_feedback(feedbacks, compute_sum=True)
+        if not self.maximize:
+            reward = -reward
+        self.opt_.tell(self.params_.tolist(), -reward)  # skopt minimises
+        if reward > self.best_reward_:
+            self.best_reward_ = reward
+            self.best_params_ = self.params_.copy()
+
+    def is_behavior_learning_done(self) -> bool:
+        return False
+
+    def get_best_parameters(self) -> np.ndarray:
+        if self.best_params_ is None:
+            raise RuntimeError("no evaluation yet")
+        return self.best_params_.copy()
