@@ -2,10 +2,15 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 
 import bagel
 from bagel.nodetypes import MERGE_TYPES
+
+#: Folder of the bagel test graphs.
+BAGEL_DATA = Path(__file__).resolve().parent.parent / "data" / "bagel"
 
 # Well-conditioned functions: a 1-ulp difference between numpy and libm (tanh, exp, atan2)
 # stays a 1-ulp difference. TAN, POW, ASIN, ... have their own hand-computed tests.

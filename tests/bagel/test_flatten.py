@@ -6,6 +6,7 @@ import warnings
 
 import numpy as np
 import pytest
+from graphgen import BAGEL_DATA
 
 import bagel
 from bagel.flattening import ORDER_NODE_NAME
@@ -35,10 +36,10 @@ def run_all(graph: bagel.Graph, xs: np.ndarray) -> np.ndarray:
     return graph.compile(backend="interpreter").run(xs)
 
 
-def test_flat_graph_computes_the_same(bagel_data):
+def test_flat_graph_computes_the_same():
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", bagel.BagelWarning)  # 'counter' has only a self-loop
-        g = bagel.Graph.from_yaml_string(PARENT, base_dir=bagel_data)
+        g = bagel.Graph.from_yaml_string(PARENT, base_dir=BAGEL_DATA)
         flat = bagel.flatten(g)
         xs = np.column_stack([np.linspace(-1, 1, 9), np.cos(np.arange(9))])
         ref = run_all(g, xs)
@@ -59,14 +60,14 @@ def test_flat_graph_computes_the_same(bagel_data):
     assert edges[("S/u", "S/A")] not in bagel.delay_edges(flat)
 
 
-def test_input_entering_late_keeps_the_order(bagel_data):
+def test_input_entering_late_keeps_the_order():
     # f reads S (expanded first) and then the INPUT z: z must enter c_bagel's relation list
     # before f, or the sweep sort would run f after nodes that follow it
     g = bagel.Graph.from_yaml_string(PARENT.replace("- {id: 5, type: PIPE", "- {id: 8, type: COS, "
                                                     "name: g}\n- {id: 5, type: PIPE")
                                      + "- {fromNodeId: 8, toNodeId: 4, weight: 0.7, "
                                        "ignore_for_sort: 1}\n- {fromNodeId: 4, toNodeId: 8}\n",
-                                     base_dir=bagel_data)
+                                     base_dir=BAGEL_DATA)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", bagel.BagelWarning)
         flat = bagel.flatten(g)
@@ -93,8 +94,8 @@ edges:
     assert run_all(flat, xs)[:, 0].tolist() == [0.0, 1.0, 2.0, 3.0]
 
 
-def test_flatten_rejects_ambiguous_names(bagel_data):
-    g = bagel.load_graph(bagel_data / "two_counters.yml")
+def test_flatten_rejects_ambiguous_names():
+    g = bagel.load_graph(BAGEL_DATA / "two_counters.yml")
     g.parameters.clear()
     for _, node in g.iter_subgraphs():
         node.subgraph.parameters.clear()

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from graphgen import BAGEL_DATA
 
 import bagel
 
@@ -12,15 +13,15 @@ BACKENDS = ["interpreter", "compiled"]
 
 @pytest.mark.parametrize("backend", BACKENDS)
 @pytest.mark.parametrize("name", ["square_sum_ids.yml", "square_sum_names.yml"])
-def test_square_sum_in_both_edge_styles(bagel_data, name, backend):
-    graph = bagel.load_graph(bagel_data / name)
+def test_square_sum_in_both_edge_styles(name, backend):
+    graph = bagel.load_graph(BAGEL_DATA / name)
     ev = graph.compile(backend=backend)
     np.testing.assert_allclose(ev.step([3.0, 5.0]), [34.0])
     np.testing.assert_allclose(ev.step([-1.0, 2.0]), [5.0])
 
 
-def test_id_style_default_names(bagel_data):
-    graph = bagel.load_graph(bagel_data / "square_sum_ids.yml")
+def test_id_style_default_names():
+    graph = bagel.load_graph(BAGEL_DATA / "square_sum_ids.yml")
     assert graph.input_names == ["node_2", "node_4"]
     assert graph.output_names == ["node_14"]
     # a listed port without a name gets c_bagel's numbered name
@@ -28,22 +29,22 @@ def test_id_style_default_names(bagel_data):
     assert graph.node(8).outputs[0].name == "out1"
 
 
-def test_name_style_ids_count_from_one(bagel_data):
-    graph = bagel.load_graph(bagel_data / "square_sum_names.yml")
+def test_name_style_ids_count_from_one():
+    graph = bagel.load_graph(BAGEL_DATA / "square_sum_names.yml")
     assert [n.id for n in graph.nodes] == [1, 2, 3, 4, 5]
 
 
 @pytest.mark.parametrize("backend", BACKENDS)
-def test_self_loop_pipe_accumulates(bagel_data, backend):
-    ev = bagel.load_graph(bagel_data / "accumulator.yml").compile(backend=backend)
+def test_self_loop_pipe_accumulates(backend):
+    ev = bagel.load_graph(BAGEL_DATA / "accumulator.yml").compile(backend=backend)
     assert [ev.step([1.0])[0] for _ in range(4)] == [1.0, 2.0, 3.0, 4.0]
     ev.reset()
     assert ev.step([1.0])[0] == 1.0
 
 
 @pytest.mark.parametrize("backend", BACKENDS)
-def test_subgraph_instances_have_own_state(bagel_data, backend):
-    graph = bagel.load_graph(bagel_data / "two_counters.yml")
+def test_subgraph_instances_have_own_state(backend):
+    graph = bagel.load_graph(BAGEL_DATA / "two_counters.yml")
     assert graph.node_by_name("a").inputs[0].name == "u"
     assert [p.name for p in graph.node_by_name("b").outputs] == ["total", "echo"]
     ev = graph.compile(backend=backend)
@@ -54,10 +55,10 @@ def test_subgraph_instances_have_own_state(bagel_data, backend):
 
 @pytest.mark.parametrize("backend, batch", [("interpreter", None), ("compiled", None),
                                             ("compiled", 2)])
-def test_evaluators_pickle_with_their_state(bagel_data, backend, batch):
+def test_evaluators_pickle_with_their_state(backend, batch):
     import pickle
 
-    graph = bagel.load_graph(bagel_data / "two_counters.yml")
+    graph = bagel.load_graph(BAGEL_DATA / "two_counters.yml")
     ev = graph.compile(batch=batch, backend=backend)
     ev.step([1.0])
     ev.step([1.0])

@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 import pytest
+from graphgen import BAGEL_DATA
 
 import bagel
 from bagel.flattening import ORDER_NODE_NAME, flatten_with_names
@@ -76,18 +77,18 @@ def test_saved_file_is_explicit_and_quotes_special_names(tmp_path):
     assert not list(tmp_path.glob("*.tmp"))
 
 
-def test_search_path_for_subgraph_files(tmp_path, bagel_data):
-    (tmp_path / "top.yml").write_text((bagel_data / "two_counters.yml").read_text())
+def test_search_path_for_subgraph_files(tmp_path):
+    (tmp_path / "top.yml").write_text((BAGEL_DATA / "two_counters.yml").read_text())
     with pytest.raises(bagel.BagelError, match="sub-graph file 'counter_child.yml' not found"):
         bagel.load_graph(tmp_path / "top.yml")
-    g = bagel.load_graph(tmp_path / "top.yml", search_path=[bagel_data])
+    g = bagel.load_graph(tmp_path / "top.yml", search_path=[BAGEL_DATA])
     assert g.node_by_name("a").subgraph.output_names == ["total", "echo"]
     # each SUBGRAPH node owns its own copy of the child
     assert g.node_by_name("a").subgraph is not g.node_by_name("b").subgraph
 
 
-def test_copy_is_deep(bagel_data):
-    g = bagel.load_graph(bagel_data / "two_counters.yml")
+def test_copy_is_deep():
+    g = bagel.load_graph(BAGEL_DATA / "two_counters.yml")
     c = g.copy()
     assert c == g
     c.node_by_name("a").subgraph.node_by_name("acc").inputs[0].bias = 3.0
@@ -115,8 +116,8 @@ def test_editing_helpers():
     bagel.validate(g)
 
 
-def test_flatten_renames_parameters_and_keeps_declarations(bagel_data):
-    g = bagel.load_graph(bagel_data / "two_counters.yml")
+def test_flatten_renames_parameters_and_keeps_declarations():
+    g = bagel.load_graph(BAGEL_DATA / "two_counters.yml")
     flat, names = flatten_with_names(g)
     assert names["a/acc.in1.bias"] == "a/acc.in1.bias"
     assert names["b.u.bias"] == "b/u.u.bias"

@@ -4,12 +4,13 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from graphgen import BAGEL_DATA
 
 import bagel
 
 
-def test_parameter_names_follow_the_documented_scheme(bagel_data):
-    g = bagel.load_graph(bagel_data / "two_counters.yml")
+def test_parameter_names_follow_the_documented_scheme():
+    g = bagel.load_graph(BAGEL_DATA / "two_counters.yml")
     names = bagel.ParameterView(g).names
     assert names[:2] == ["x.in1.bias", "x.in1.default"]
     assert "a.u.bias" in names and "b.u.bias" in names  # the SUBGRAPH node's own ports
@@ -22,15 +23,15 @@ def test_parameter_names_follow_the_documented_scheme(bagel_data):
     assert len(set(names)) == len(names)
 
 
-def test_duplicate_edges_get_numbered_names(bagel_data):
-    g = bagel.load_graph(bagel_data / "square_sum_names.yml")
+def test_duplicate_edges_get_numbered_names():
+    g = bagel.load_graph(BAGEL_DATA / "square_sum_names.yml")
     names = bagel.ParameterView(g).names
     assert "x.out1->x_squared.in1.weight" in names
     assert "x.out1->x_squared.in1.weight#2" in names
 
 
-def test_declared_parameters_and_bounds(bagel_data):
-    g = bagel.load_graph(bagel_data / "two_counters.yml")
+def test_declared_parameters_and_bounds():
+    g = bagel.load_graph(BAGEL_DATA / "two_counters.yml")
     view = bagel.ParameterView(g, declared_only=True)
     assert view.names == ["a/acc.in1.bias", "b/acc.in1.bias"]
     np.testing.assert_array_equal(view.lower, [-10.0, -1.0])  # the parent's section wins for b
@@ -53,17 +54,17 @@ def test_declared_parameters_and_bounds(bagel_data):
         full.index("x.in1.bais")
 
 
-def test_declared_parameters_survive_the_round_trip(bagel_data):
-    g = bagel.load_graph(bagel_data / "two_counters.yml")
+def test_declared_parameters_survive_the_round_trip():
+    g = bagel.load_graph(BAGEL_DATA / "two_counters.yml")
     text = g.to_yaml_string()
     assert "b/acc.in1.bias" in text
-    again = bagel.Graph.from_yaml_string(text, base_dir=bagel_data)
+    again = bagel.Graph.from_yaml_string(text, base_dir=BAGEL_DATA)
     assert again.parameters == g.parameters
 
 
 @pytest.mark.parametrize("backend", ["interpreter", "compiled"])
-def test_population_in_one_batch(bagel_data, backend):
-    g = bagel.load_graph(bagel_data / "two_counters.yml")
+def test_population_in_one_batch(backend):
+    g = bagel.load_graph(BAGEL_DATA / "two_counters.yml")
     view = bagel.ParameterView(g, declared_only=True)
     ev = g.compile(batch=3, backend=backend, parameters=view)
     assert ev.parameter_names == view.names
@@ -79,8 +80,8 @@ def test_population_in_one_batch(bagel_data, backend):
     np.testing.assert_allclose(ev.step([1.0])[:, 0], [3.0, 5.0, 7.0])
 
 
-def test_single_instance_set_parameters_keeps_state(bagel_data):
-    g = bagel.load_graph(bagel_data / "accumulator.yml")
+def test_single_instance_set_parameters_keeps_state():
+    g = bagel.load_graph(BAGEL_DATA / "accumulator.yml")
     for backend in ("interpreter", "compiled"):
         ev = g.compile(backend=backend)
         assert ev.step([1.0])[0] == 1.0

@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 import pytest
+from graphgen import BAGEL_DATA
 
 import bagel
 
@@ -266,8 +267,8 @@ edges:
         assert evaluate(g, [1.0]) == [[3.0]]
 
 
-def test_subgraph_path_runs_within_the_parent_step(bagel_data):
+def test_subgraph_path_runs_within_the_parent_step():
     # b_echo = 2x + 0.5 the same step: a path from child input to child output has no delay
-    g = bagel.load_graph(bagel_data / "two_counters.yml")
+    g = bagel.load_graph(BAGEL_DATA / "two_counters.yml")
     assert evaluate(g, [1.0], steps=2) == [[1.0, 2.5, 2.5], [2.0, 5.0, 2.5]]
     assert evaluate(g, [3.0])[0][2] == 6.5

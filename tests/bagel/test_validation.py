@@ -5,6 +5,7 @@ from __future__ import annotations
 import textwrap
 
 import pytest
+from graphgen import BAGEL_DATA
 
 import bagel
 
@@ -100,9 +101,9 @@ def _short_paths(tmp_path, monkeypatch):
     ("include_a.yml", r"include_\w\.yml:2: node '\w' \(id 1\): sub-graph file includes itself "
                       r"\(include_a\.yml -> include_b\.yml -> include_a\.yml\)"),
 ])
-def test_recursive_subgraph_file_is_an_error(bagel_data, name, pattern):
+def test_recursive_subgraph_file_is_an_error(name, pattern):
     with pytest.raises(bagel.BagelError, match=pattern):
-        bagel.load_graph(bagel_data / name)
+        bagel.load_graph(BAGEL_DATA / name)
 
 
 def test_string_source_name_in_message():
