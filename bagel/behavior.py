@@ -123,6 +123,9 @@ class GraphBehavior(BlackBoxBehavior):
     def set_meta_parameters(self, keys: Sequence[str], meta_parameters: Sequence) -> None:
         """Set graph parameters by name (any name of the full parameter view).
 
+        Setting a parameter that is not part of the parameter vector (say a constant such as
+        ``phase.dt.bias``) rebuilds the evaluator, which resets the graph's state.
+
         Parameters
         ----------
         keys : sequence of str
@@ -135,7 +138,10 @@ class GraphBehavior(BlackBoxBehavior):
         for key, value in zip(keys, meta_parameters, strict=True):
             values[full.index(key)] = float(value)
         full.set(values)
-        self._ev.set_parameters(self._view.get())
+        if all(key in self._view.names for key in keys):
+            self._ev.set_parameters(self._view.get())
+        else:  # a value outside the vector: rebuild the evaluator (its state is reset)
+            self._build()
 
     def set_inputs(self, inputs: np.ndarray) -> None:
         """Give the graph its next input values, shape (n_inputs,), in graph order."""

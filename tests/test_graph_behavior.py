@@ -111,6 +111,13 @@ def test_meta_parameters_set_named_graph_parameters(small):
     out = np.zeros(2)
     beh.get_outputs(out)
     assert out[0] == 1.5
+    # a parameter outside the vector (the accumulator's bias) reaches the evaluator too
+    beh.set_meta_parameters(["acc.in1.bias"], [10.0])
+    assert beh.get_n_params() == 2
+    beh.set_inputs(np.array([1.0]))
+    beh.step()
+    beh.get_outputs(out)
+    assert out[1] == 11.0
 
 
 def test_default_cpg_as_behavior_and_pickle():
