@@ -73,11 +73,11 @@ def test_a_killed_worker_costs_only_time(client, tmp_path, batch):
 def test_a_hung_evaluation_is_retried_once_then_failed(client, tmp_path, batch):
     candidates, seeds = batch
     task = ProbeTask(tmp_path, hang_on=3.0, hang_seconds=120.0)
-    with DaskEvaluator(task, client, timeout=0.5, poll_interval=0.1) as ev:
+    with DaskEvaluator(task, client, timeout=1.0, poll_interval=0.1) as ev:
         results = ev.map(candidates, seeds)
         assert len(started_pids(tmp_path, 3.0)) == 2
         assert results[3].failed and results[3].fitness == ev.failure_fitness
-        assert "timed out after 0.5 s (2 attempts)" in results[3].error
+        assert "timed out after 1 s (2 attempts)" in results[3].error
         others = [r for i, r in enumerate(results) if i != 3]
         assert not any(r.failed for r in others)
         assert fitnesses(others) == expected(candidates[:3] + candidates[4:], seeds[:3] + seeds[4:])

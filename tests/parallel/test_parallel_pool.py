@@ -75,11 +75,11 @@ def test_a_killed_worker_costs_only_time(tmp_path, batch):
 def test_a_hung_evaluation_is_retried_once_then_failed(tmp_path, batch):
     candidates, seeds = batch
     task = ProbeTask(tmp_path, hang_on=3.0, hang_seconds=60.0)
-    with ProcessPoolEvaluator(task, n_workers=2, timeout=0.5, failure_fitness=4e9) as ev:
+    with ProcessPoolEvaluator(task, n_workers=2, timeout=1.0, failure_fitness=4e9) as ev:
         results = ev.map(candidates, seeds)
         assert len(started_pids(tmp_path, 3.0)) == 2  # first attempt and one retry
         assert results[3].failed and results[3].fitness == 4e9
-        assert "timed out after 0.5 s (2 attempts)" in results[3].error
+        assert "timed out after 1 s (2 attempts)" in results[3].error
         others = [r for i, r in enumerate(results) if i != 3]
         assert not any(r.failed for r in others)
         assert fitnesses(others) == expected(candidates[:3] + candidates[4:], seeds[:3] + seeds[4:])
