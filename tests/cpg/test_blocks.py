@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 import pytest
-from conftest import run_module
+from cpg_helpers import run_module
 
 from bagel.cpg import reference as R
 

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import pytest
-from conftest import DEFAULT_GRAPH
+from cpg_helpers import DEFAULT_GRAPH
 
 import bagel
 from bagel.cpg import spec_from_graph

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import yaml
-from conftest import DEFAULT_GRAPH
+from cpg_helpers import DEFAULT_GRAPH
 
 import bagel
 from bagel.cpg import BOUNDS, reference, spec_from_graph

@@ -6,7 +6,7 @@ import importlib.util
 import sys
 
 import pytest
-from conftest import ROOT
+from cpg_helpers import ROOT
 
 pytest.importorskip("mujoco")
 
