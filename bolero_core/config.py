@@ -1,0 +1,291 @@
+"""Configuration files: build environments, searches and controllers from YAML.
+
+A configuration has the sections ``Environment``, ``BehaviorSearch`` and
+``Controller`` (BOLeRo's loaders also know top-level ``Optimizer`` and
+``Behavior``). A mapping with a ``type:`` key is a component: ``type`` is a
+registered name (entry-point group ``bolero.components``, e.g.
+``cmaes_optimizer``) or a dotted ``package.module.Class``; the other keys are
+constructor arguments, passed unchanged (CamelCase keys such as
+``MaxTime`` reach components that accept them). Nested components are built
+first. Keys are checked against the constructor's signature before it is
+called; when the constructor has a ``config_dir`` parameter that the file does
+not set, it receives the folder of the configuration file (for relative paths
+such as ``ConfigFile:``).
+
+Every error is a :class:`~bolero_core.errors.ConfigError` that names the file,
+the line, the section and the key::
+
+    learning.yml:7: Controller: unknown key 'n_episode' (did you mean 'n_episodes'?)
+"""
+
+from __future__ import annotations
+
+import inspect
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from .controller import (
+    CONTEXTUAL_OPTIONS,
+    CONTROLLER_ALIASES,
+    CONTROLLER_OPTIONS,
+    ContextualController,
+    Controller,
+)
+from .errors import BoleroError, ConfigError, RegistryError, close_matches
+from .registry import lookup
+
+__all__ = [
+    "SECTIONS",
+    "LoadedConfig",
+    "load",
+    "from_yaml",
+    "from_dict",
+    "build_controller",
+    "resolved_config",
+]
+
+#: Top-level sections a configuration may have.
+SECTIONS = ("Environment", "BehaviorSearch", "Controller", "Optimizer", "Behavior")
+
+
+@dataclass
+class LoadedConfig:
+    """A configuration as read from a file.
+
+    Attributes
+    ----------
+    data : dict
+        The plain YAML data.
+    source : Path or None
+        The file it came from.
+    lines : dict of tuple to int
+        Line (1-based) of every key, by its path (``("Controller", "n_episodes")``).
+    """
+
+    data: dict
+    source: Path | None = None
+    lines: dict[tuple, int] = field(default_factory=dict)
+
+    def location(self, path: tuple) -> str:
+        """``file:line: `` of ``path`` (of its closest parent with a line), or ``''``."""
+        if self.source is None:
+            return ""
+        for n in range(len(path), 0, -1):
+            line = self.lines.get(tuple(path[:n]))
+            if line is not None:
+                return f"{self.source.name}:{line}: "
+        return f"{self.source.name}: "
+
+    def where(self, path: tuple) -> str:
+        """``file:line: Section.sub: `` prefix of an error about the key at ``path``."""
+        section = ".".join(str(p) for p in path[:-1]) if len(path) > 1 else str(path[0])
+        return f"{self.location(path)}{section}: "
+
+
+def _record_lines(node: yaml.Node, path: tuple, lines: dict[tuple, int]) -> None:
+    if isinstance(node, yaml.MappingNode):
+        for key_node, value_node in node.value:
+            key = key_node.value
+            lines[path + (key,)] = key_node.start_mark.line + 1
+            _record_lines(value_node, path + (key,), lines)
+    elif isinstance(node, yaml.SequenceNode):
+        for i, item in enumerate(node.value):
+            lines[path + (i,)] = item.start_mark.line + 1
+            _record_lines(item, path + (i,), lines)
+
+
+def load(path: str | Path) -> LoadedConfig:
+    """Read a YAML configuration (safe loader) and the line of every key.
+
+    Raises
+    ------
+    ConfigError
+        If the file is missing, is not valid YAML or is not a mapping.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise ConfigError(f"{path}: configuration file does not exist")
+    text = path.read_text(encoding="utf-8")
+    try:
+        node = yaml.compose(text, Loader=yaml.SafeLoader)
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        line = f":{mark.line + 1}" if mark is not None else ""
+        problem = getattr(exc, "problem", None) or str(exc)
+        raise ConfigError(f"{path.name}{line}: invalid YAML: {problem}") from exc
+    if data is None:
+        data = {}
+    if not isinstance(data, Mapping):
+        raise ConfigError(f"{path.name}:1: a configuration must be a mapping of sections, "
+                          f"got {type(data).__name__}")
+    lines: dict[tuple, int] = {}
+    if node is not None:
+        _record_lines(node, (), lines)
+    return LoadedConfig(dict(data), path, lines)
+
+
+def from_yaml(path: str | Path) -> dict:
+    """Build the objects of a configuration file; see :func:`from_dict`."""
+    loaded = load(path)
+    return _build_sections(loaded)
+
+
+def from_dict(config: Mapping | LoadedConfig) -> dict:
+    """Build the objects of a configuration.
+
+    Parameters
+    ----------
+    config : mapping or LoadedConfig
+        Sections (see :data:`SECTIONS`); component sections are ``type:``
+        mappings, ``Controller`` holds the controller's options.
+
+    Returns
+    -------
+    objects : dict
+        The same sections with every component built; ``Controller`` stays a
+        mapping of (checked) options.
+    """
+    if not isinstance(config, LoadedConfig):
+        if not isinstance(config, Mapping):
+            raise ConfigError(f"a configuration must be a mapping of sections, got "
+                              f"{type(config).__name__}")
+        config = LoadedConfig(dict(config))
+    return _build_sections(config)
+
+
+def _build_sections(loaded: LoadedConfig) -> dict:
+    out: dict[str, Any] = {}
+    for section, value in loaded.data.items():
+        if section not in SECTIONS:
+            raise ConfigError(f"{loaded.location((section,))}unknown section "
+                              f"{section!r}{close_matches(str(section), SECTIONS)}")
+        if section == "Controller":
+            out[section] = _check_controller_section(value, loaded)
+        else:
+            out[section] = _build(value, (section,), loaded)
+    return out
+
+
+def _check_controller_section(value: Any, loaded: LoadedConfig) -> dict:
+    if value is None:
+        return {}
+    if not isinstance(value, Mapping):
+        raise ConfigError(f"{loaded.where(('Controller', ''))}expected a mapping of options, got "
+                          f"{type(value).__name__}")
+    known = {**CONTROLLER_OPTIONS, **CONTEXTUAL_OPTIONS}
+    seen: dict[str, str] = {}
+    for key in value:
+        name = CONTROLLER_ALIASES.get(key, key)
+        where = loaded.where(("Controller", key))
+        if name not in known:
+            candidates = list(known) + list(CONTROLLER_ALIASES)
+            raise ConfigError(f"{where}unknown key {key!r}{close_matches(str(key), candidates)}")
+        if name in seen:
+            raise ConfigError(f"{where}{key!r} sets {name!r} a second time (also {seen[name]!r})")
+        seen[name] = key
+    return dict(value)
+
+
+def _build(spec: Any, path: tuple, loaded: LoadedConfig) -> Any:
+    if isinstance(spec, Mapping):
+        if "type" not in spec:
+            return {k: _build(v, path + (k,), loaded) for k, v in spec.items()}
+        return _build_component(spec, path, loaded)
+    if isinstance(spec, list):
+        return [_build(v, path + (i,), loaded) for i, v in enumerate(spec)]
+    return spec
+
+
+def _build_component(spec: Mapping, path: tuple, loaded: LoadedConfig) -> Any:
+    type_name = spec["type"]
+    if not isinstance(type_name, str) or not type_name:
+        raise ConfigError(f"{loaded.where(path + ('type',))}'type' must be a component name, "
+                          f"got {type_name!r}")
+    try:
+        factory = lookup(type_name)
+    except RegistryError as exc:
+        raise ConfigError(f"{loaded.where(path + ('type',))}{exc}") from exc
+    kwargs = {k: _build(v, path + (k,), loaded) for k, v in spec.items() if k != "type"}
+    _check_arguments(factory, type_name, kwargs, path, loaded)
+    try:
+        return factory(**kwargs)
+    except (BoleroError, ValueError, TypeError) as exc:
+        raise ConfigError(f"{loaded.where(path + ('type',))}cannot build {type_name!r}: "
+                          f"{exc}") from exc
+
+
+def _check_arguments(factory, type_name: str, kwargs: dict, path: tuple,
+                     loaded: LoadedConfig) -> None:
+    try:
+        params = inspect.signature(factory).parameters
+    except (TypeError, ValueError):  # builtins without a signature: let the call decide
+        return
+    named = {n: p for n, p in params.items()
+             if p.kind in (p.POSITIONAL_OR_KEYWORD, p.KEYWORD_ONLY)}
+    takes_any = any(p.kind is p.VAR_KEYWORD for p in params.values())
+    if "config_dir" in named and "config_dir" not in kwargs and loaded.source is not None:
+        kwargs["config_dir"] = str(loaded.source.parent)
+    if not takes_any:
+        for key in kwargs:
+            if key not in named:
+                raise ConfigError(f"{loaded.where(path + (key,))}unknown key {key!r} for "
+                                  f"{type_name!r}{close_matches(str(key), named)}")
+    missing = [n for n, p in named.items() if p.default is p.empty and n not in kwargs]
+    if missing:
+        raise ConfigError(f"{loaded.where(path + ('type',))}{type_name!r} needs "
+                          + ", ".join(repr(m) for m in missing))
+
+
+def build_controller(config: str | Path | Mapping | LoadedConfig, **options: Any) -> Controller:
+    """Build a :class:`Controller` (or :class:`ContextualController`) from a configuration.
+
+    A :class:`ContextualController` is chosen when the behaviour search is a
+    contextual one. ``options`` override the ``Controller`` section.
+    """
+    from .behavior_search.base import ContextualBehaviorSearch
+
+    if isinstance(config, str | Path):
+        config = load(config)
+    loaded = config if isinstance(config, LoadedConfig) else LoadedConfig(dict(config))
+    objects = from_dict(loaded)
+    if "Environment" not in objects:
+        raise ConfigError(f"{loaded.location(())}section 'Environment' is missing")
+    from .behavior_search.base import BehaviorSearch
+    from .environment.base import Environment
+
+    search = objects.get("BehaviorSearch")
+    for section, value, kinds in (("Environment", objects["Environment"], (Environment,)),
+                                  ("BehaviorSearch", search,
+                                   (BehaviorSearch, ContextualBehaviorSearch, type(None)))):
+        if not isinstance(value, kinds):
+            raise ConfigError(f"{loaded.where((section, 'type'))}got a {type(value).__name__}, "
+                              f"not a {kinds[0].__name__}")
+    cls = ContextualController if isinstance(search, ContextualBehaviorSearch) else Controller
+    try:
+        return cls(objects, **options)
+    except TypeError as exc:  # e.g. a plain search with a contextual environment
+        raise ConfigError(f"{loaded.location(('Controller',))}{exc}") from exc
+    except ConfigError as exc:
+        section = getattr(exc, "section", None)
+        if section is None or loaded.source is None:
+            raise
+        raise ConfigError(f"{loaded.location((section, 'type'))}{exc}") from exc
+
+
+def resolved_config(config: Mapping | LoadedConfig, contextual: bool = False) -> dict:
+    """The configuration with the Controller's options under their canonical names and
+    defaults filled in (what ``bolero run`` stores beside the results)."""
+    from .controller import canonical_options
+
+    data = config.data if isinstance(config, LoadedConfig) else dict(config)
+    out = {k: v for k, v in data.items() if k != "Controller"}
+    defaults = {**CONTROLLER_OPTIONS, **(CONTEXTUAL_OPTIONS if contextual else {})}
+    defaults.pop("evaluator")
+    options = canonical_options(data.get("Controller") or {}, contextual=True)
+    out["Controller"] = {**defaults, **{k: v for k, v in options.items() if k != "evaluator"}}
+    return out
