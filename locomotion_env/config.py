@@ -174,6 +174,9 @@ class EnvConfig:
         for key, value in values.items():
             if key in _IGNORED_KEYS or key == "type":
                 continue
+            if key == "BagelGraphFitness":
+                raise EnvConfigError(f"{where(key)}BagelGraphFitness is not supported: the paper's "
+                                     "fitness is built in (locomotion_env.fitness); remove the key")
             if key not in CONFIG_KEYS:
                 raise EnvConfigError(f"{where(key)}unknown environment key {key!r}"
                                      f"{close_matches(str(key), list(CONFIG_KEYS) + list(_IGNORED_KEYS))}")

@@ -28,6 +28,7 @@ def test_defaults_mirror_listing_2():
     ({"FeetNodeNames": "fl_foot"}, "FeetNodeNames: expected a list"),
     ({"FeetNodeNames": [{"nam": "x"}]}, "FeetNodeNames: an entry must be"),
     ({"StartPoseNoise": -1}, "StartPoseNoise: must be >= 0"),
+    ({"BagelGraphFitness": "eval/fitness.yml"}, "BagelGraphFitness is not supported"),
 ])
 def test_config_errors_name_the_key(values, match):
     with pytest.raises(EnvConfigError, match=match):
