@@ -1,0 +1,405 @@
+"""SABRE configuration: documented keys, defaults, and strict loading from YAML.
+
+The file format (``sabre.yml``, the paper's ``GaussConfig/Sabre.yml``) is a mapping
+of the top-level keys of :class:`SabreConfig`, with the sections ``operators``,
+``perturbation``, ``structure``, ``speciation``, ``selection`` and
+``checkpoint``. Every key is optional; a missing key takes the default documented
+on its field (and in ``docs/sabre.md``). An unknown key or a bad value raises
+:class:`~sabre.errors.SabreConfigError` naming the file, the line and the key, with
+close matches for a misspelt key.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import types
+import typing
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from bagel.nodetypes import FUNCTION_TYPES, MERGE_TYPES, NODE_TYPES
+
+from .errors import SabreConfigError, close_matches
+
+__all__ = [
+    "ATOMIC_ARITY",
+    "MERGE_TYPES",
+    "OperatorRates",
+    "PerturbationConfig",
+    "StructureConfig",
+    "SpeciationConfig",
+    "SelectionConfig",
+    "CheckpointConfig",
+    "SabreConfig",
+    "load_config",
+    "config_from_dict",
+    "config_to_dict",
+]
+
+#: Number of input ports of each function node type that SABRE may insert.
+ATOMIC_ARITY: dict[str, int] = {t: NODE_TYPES[t][0] for t in FUNCTION_TYPES}
+
+
+def _opt(default: Any, doc: str, **check: Any) -> Any:
+    """A dataclass field with a default, its documentation and value checks."""
+    meta = {"doc": doc, **check}
+    if isinstance(default, list | dict):
+        return field(default_factory=lambda: type(default)(default), metadata=meta)
+    return field(default=default, metadata=meta)
+
+
+def _rate(default: float, doc: str) -> Any:
+    return _opt(default, doc, low=0.0, high=1.0)
+
+
+@dataclass
+class OperatorRates:
+    """Probability that each variation operator is applied to one offspring.
+
+    The structural operators are drawn independently; in fixed-structure mode
+    they are all treated as 0.
+    """
+
+    perturb: float = _rate(0.9, "self-adaptive Gaussian perturbation of the parameters")
+    add_edge: float = _rate(0.05, "add an edge between two unconnected ports")
+    remove_edge: float = _rate(0.02, "remove an edge")
+    add_node: float = _rate(0.03, "split an edge with a new node (type from structure.node_types)")
+    remove_node: float = _rate(0.01, "remove a hidden atomic node without declared parameters")
+    change_node_type: float = _rate(0.02, "change a hidden atomic node's type (same arity)")
+    change_merge_type: float = _rate(0.02, "change an input port's merge type")
+    add_kernel: float = _rate(0.05, "add a Gaussian kernel to a joint pattern")
+    remove_kernel: float = _rate(0.02, "remove a Gaussian kernel from a joint pattern")
+    crossover: float = _rate(0.5, "offspring made by innovation-aligned crossover of two parents")
+
+
+@dataclass
+class PerturbationConfig:
+    """Self-adaptive Gaussian perturbation (an evolution-strategy mutation).
+
+    Step sizes are relative to each parameter's range ``upper - lower``.
+    """
+
+    indpb: float = _rate(1.0, "probability that each parameter is perturbed")
+    sigma_init: float = _opt(0.1, "initial step size, fraction of the range", low=0.0, strict=True)
+    sigma_min: float = _opt(2e-3, "smallest step size, fraction of the range", low=0.0, strict=True)
+    sigma_max: float = _opt(0.5, "largest step size, fraction of the range", low=0.0, strict=True)
+    tau_global: float | None = _opt(
+        None, "global learning rate of the step sizes; null: 1/sqrt(2 n)", low=0.0)
+    tau_local: float | None = _opt(
+        None, "per-parameter learning rate; null: 1/sqrt(2 sqrt(n))", low=0.0)
+    unbounded_range: float = _opt(
+        2.0, "range assumed for a parameter with an infinite bound", low=0.0, strict=True)
+    boundary: str = _opt("reflect", "how a step past a bound is handled",
+                         choices=("reflect", "clip"))
+
+
+@dataclass
+class StructureConfig:
+    """What the structural operators may build."""
+
+    node_types: list[str] = _opt(
+        ["PIPE", "SIN", "TANH", "FSIGMOID", "ABS"],
+        "atomic types that add_node and change_node_type may use", choices=tuple(ATOMIC_ARITY))
+    merge_types: list[str] = _opt(
+        ["SUM", "PRODUCT", "MIN", "MAX", "MEAN", "WEIGHTED_SUM"],
+        "merge types that change_merge_type may use", choices=MERGE_TYPES)
+    weight_bounds: list[float] = _opt(
+        [-5.0, 5.0], "bounds of the weights of edges SABRE adds", pair=True)
+    bias_bounds: list[float] = _opt(
+        [-5.0, 5.0], "bounds of the biases of nodes SABRE adds", pair=True)
+    new_weight_std: float = _opt(
+        1.0, "standard deviation of a new edge's weight (clipped to weight_bounds)", low=0.0)
+    protect_initial: bool = _opt(
+        True, "remove/retype operators only touch genes SABRE added, not the initial graph's")
+    allow_recurrent: bool = _opt(True, "add_edge may close cycles (unit delays) and self-loops")
+    max_added_nodes: int = _opt(32, "cap on the hidden nodes SABRE adds to one genome", low=0)
+    kernel_amplitude: list[float] = _opt(
+        [-0.1, 0.1], "range a new kernel's amplitude is drawn from", pair=True)
+    kernel_width: list[float] = _opt(
+        [0.03, 0.15], "range a new kernel's left and right widths are drawn from", pair=True)
+    min_kernels: int = _opt(1, "remove_kernel keeps at least this many kernels per joint", low=0)
+    max_kernels: int = _opt(8, "add_kernel adds up to this many kernels per joint", low=1)
+
+
+@dataclass
+class SpeciationConfig:
+    """Compatibility distance, dynamic threshold, stagnation.
+
+    The distance of two genomes is
+    ``structure_coefficient * n_unmatched / n_genes
+    + type_coefficient * n_retyped / n_matched_nodes
+    + parameter_coefficient * mean |delta p| / range`` over matching genes.
+    """
+
+    target_species: int = _opt(4, "number of species the threshold is adapted to", low=1)
+    threshold: float = _opt(0.5, "initial compatibility threshold", low=0.0, strict=True)
+    threshold_step: float = _opt(0.05, "change of the threshold per generation", low=0.0)
+    threshold_min: float = _opt(0.01, "smallest threshold", low=0.0, strict=True)
+    structure_coefficient: float = _opt(1.0, "weight of unmatched genes", low=0.0)
+    type_coefficient: float = _opt(0.5, "weight of node/merge type differences", low=0.0)
+    parameter_coefficient: float = _opt(0.5, "weight of parameter differences", low=0.0)
+    max_stagnation: int = _opt(
+        15, "generations without improvement after which a species is removed", low=1)
+    species_elitism: int = _opt(1, "best species protected from stagnation removal", low=0)
+
+
+@dataclass
+class SelectionConfig:
+    """Reproduction within a species. Fitness is minimised."""
+
+    elitism: int = _opt(2, "best members of each species copied unchanged", low=0)
+    tournament_size: int = _opt(3, "tournament size for parent selection", low=1)
+    survival_threshold: float = _opt(
+        0.2, "fraction of each species (the best) allowed to reproduce", low=0.0, high=1.0,
+        strict=True)
+    min_species_size: int = _opt(2, "fewest offspring a surviving species gets", low=1)
+    reevaluate_elites: bool = _opt(False, "evaluate elites again (for noisy fitness)")
+
+
+@dataclass
+class CheckpointConfig:
+    """Atomic checkpoints of the whole run state."""
+
+    path: str | None = _opt(None, "checkpoint file; null: no checkpoints")
+    every: int = _opt(1, "write a checkpoint every this many generations", low=1)
+
+
+@dataclass
+class SabreConfig:
+    """All settings of a SABRE run (see ``docs/sabre.md``)."""
+
+    seed: int = _opt(0, "seed of every random choice and every evaluation seed", low=0)
+    population_size: int = _opt(100, "individuals per generation", low=2)
+    max_evaluations: int | None = _opt(10000, "stop after this many evaluations", low=1)
+    max_generations: int | None = _opt(None, "stop after this many generations", low=1)
+    target_fitness: float | None = _opt(None, "stop once the best fitness is at most this")
+    initial_graph: str | None = _opt(
+        None, "graph file to start from (relative to the config file, then graphs_dir())")
+    fixed_structure: bool = _opt(False, "mutate parameters only (for comparison with CMA-ES)")
+    initial_population: str = _opt(
+        "perturb", "perturb: initial graph plus one perturbation; uniform: uniform in bounds",
+        choices=("perturb", "uniform"))
+    recombination: str = _opt(
+        "intermediate", "crossover of matching parameters: mean of the parents (intermediate) "
+        "or either parent's value (discrete)", choices=("intermediate", "discrete"))
+    hall_of_fame_size: int = _opt(10, "best distinct individuals kept", low=1)
+    operators: OperatorRates = field(default_factory=OperatorRates)
+    perturbation: PerturbationConfig = field(default_factory=PerturbationConfig)
+    structure: StructureConfig = field(default_factory=StructureConfig)
+    speciation: SpeciationConfig = field(default_factory=SpeciationConfig)
+    selection: SelectionConfig = field(default_factory=SelectionConfig)
+    checkpoint: CheckpointConfig = field(default_factory=CheckpointConfig)
+    source: str | None = field(default=None, metadata={"internal": True})
+
+    def __post_init__(self) -> None:
+        _cross_check(self)
+
+
+def _cross_check(cfg: SabreConfig) -> None:
+    p = cfg.perturbation
+    if p.sigma_min > p.sigma_max:
+        raise SabreConfigError(f"sigma_min {p.sigma_min} exceeds sigma_max {p.sigma_max}",
+                               key="perturbation.sigma_min", file=cfg.source)
+    s = cfg.structure
+    if s.min_kernels > s.max_kernels:
+        raise SabreConfigError(f"min_kernels {s.min_kernels} exceeds max_kernels {s.max_kernels}",
+                               key="structure.min_kernels", file=cfg.source)
+    if cfg.max_evaluations is None and cfg.max_generations is None and cfg.target_fitness is None:
+        raise SabreConfigError("the run has no stop criterion: set max_evaluations, "
+                               "max_generations or target_fitness", key="max_evaluations",
+                               file=cfg.source)
+
+
+# --- loading ----------------------------------------------------------------------------------
+
+def _key_lines(node: yaml.Node, prefix: str = "") -> dict[str, int]:
+    """Map dotted key paths of a composed YAML mapping to their 1-based lines."""
+    lines: dict[str, int] = {}
+    if isinstance(node, yaml.MappingNode):
+        for key_node, value_node in node.value:
+            path = f"{prefix}{key_node.value}"
+            lines[path] = key_node.start_mark.line + 1
+            lines.update(_key_lines(value_node, path + "."))
+    return lines
+
+
+def _fail(msg: str, key: str, file: str | None, lines: dict[str, int]) -> typing.NoReturn:
+    line = lines.get(key)
+    while line is None and "." in key:
+        key_parent = key.rsplit(".", 1)[0]
+        line = lines.get(key_parent)
+        if line is not None:
+            break
+        key = key_parent
+    raise SabreConfigError(msg, key=key, file=file, line=line)
+
+
+def _is_number(value: Any) -> bool:
+    return isinstance(value, int | float) and not isinstance(value, bool)
+
+
+def _coerce(value: Any, hint: Any, meta: dict, key: str, file: str | None,
+            lines: dict[str, int]) -> Any:
+    """Check one value against its type hint and metadata; return the coerced value."""
+    if isinstance(hint, types.UnionType) or typing.get_origin(hint) is typing.Union:
+        args = [a for a in typing.get_args(hint) if a is not type(None)]
+        if value is None:
+            return None
+        hint = args[0]
+    if value is None:
+        _fail("must not be null", key, file, lines)
+    origin = typing.get_origin(hint)
+    if hint is bool:
+        if not isinstance(value, bool):
+            _fail(f"expected true or false, got {value!r}", key, file, lines)
+        return value
+    if hint is int:
+        if isinstance(value, bool) or not (isinstance(value, int) or
+                                           (isinstance(value, float) and value.is_integer())):
+            _fail(f"expected an integer, got {value!r}", key, file, lines)
+        value = int(value)
+    elif hint is float:
+        if not _is_number(value):
+            _fail(f"expected a number, got {value!r}", key, file, lines)
+        value = float(value)
+        if math.isnan(value):
+            _fail("must not be NaN", key, file, lines)
+    elif hint is str:
+        if not isinstance(value, str):
+            _fail(f"expected a string, got {value!r}", key, file, lines)
+        choices = meta.get("choices")
+        if choices and value not in choices:
+            _fail(f"{value!r} is not one of {list(choices)}{close_matches(value, choices)}",
+                  key, file, lines)
+        return value
+    elif origin is list:
+        (item,) = typing.get_args(hint)
+        if not isinstance(value, list):
+            _fail(f"expected a list, got {value!r}", key, file, lines)
+        if item is str:
+            choices = meta.get("choices", ())
+            for v in value:
+                if not isinstance(v, str) or (choices and v not in choices):
+                    _fail(f"{v!r} is not one of {list(choices)}{close_matches(str(v), choices)}",
+                          key, file, lines)
+            if not value:
+                _fail("must not be empty", key, file, lines)
+            return list(value)
+        if meta.get("pair"):
+            if len(value) != 2 or not all(_is_number(v) for v in value):
+                _fail(f"expected [lower, upper], got {value!r}", key, file, lines)
+            lo, hi = float(value[0]), float(value[1])
+            if not lo <= hi:
+                _fail(f"lower {lo} exceeds upper {hi}", key, file, lines)
+            return [lo, hi]
+        return list(value)
+    low, high = meta.get("low"), meta.get("high")
+    if low is not None and (value < low or (meta.get("strict") and value == low)):
+        op = ">" if meta.get("strict") else ">="
+        _fail(f"must be {op} {low}, got {value!r}", key, file, lines)
+    if high is not None and value > high:
+        _fail(f"must be <= {high}, got {value!r}", key, file, lines)
+    return value
+
+
+def _build(cls: type, data: Any, prefix: str, file: str | None, lines: dict[str, int]) -> Any:
+    if data is None:
+        data = {}
+    if not isinstance(data, dict):
+        _fail(f"expected a mapping, got {type(data).__name__}", prefix.rstrip(".") or "<root>",
+              file, lines)
+    hints = typing.get_type_hints(cls)
+    fields = {f.name: f for f in dataclasses.fields(cls) if not f.metadata.get("internal")}
+    kwargs: dict[str, Any] = {}
+    for key, value in data.items():
+        path = f"{prefix}{key}"
+        if key not in fields:
+            _fail(f"unknown key{close_matches(str(key), fields)}; known keys: "
+                  f"{', '.join(fields)}", path, file, lines)
+        hint = hints[key]
+        if dataclasses.is_dataclass(hint):
+            kwargs[key] = _build(hint, value, path + ".", file, lines)
+        else:
+            kwargs[key] = _coerce(value, hint, dict(fields[key].metadata), path, file, lines)
+    if cls is SabreConfig:
+        kwargs["source"] = file
+    return cls(**kwargs)
+
+
+def config_from_dict(data: dict | None, file: str | None = None,
+                     lines: dict[str, int] | None = None) -> SabreConfig:
+    """Build a checked :class:`SabreConfig` from a (possibly partial) mapping.
+
+    Parameters
+    ----------
+    data : dict or None
+        Keys as in ``sabre.yml``; missing keys take their defaults.
+    file : str, optional
+        File the mapping came from (named in errors; relative ``initial_graph``
+        paths are resolved against its folder).
+    lines : dict, optional
+        Dotted key path to line number, for error messages.
+
+    Raises
+    ------
+    SabreConfigError
+        On an unknown key or a bad value.
+    """
+    return _build(SabreConfig, data, "", file, lines or {})
+
+
+def load_config(path: str | Path, overrides: dict | None = None) -> SabreConfig:
+    """Load ``sabre.yml`` (safe YAML loader) and check every key.
+
+    Parameters
+    ----------
+    path : str or Path
+        The configuration file.
+    overrides : dict, optional
+        Keys that replace those of the file (sections are merged one level deep).
+
+    Returns
+    -------
+    config : SabreConfig
+
+    Raises
+    ------
+    SabreConfigError
+        If the file cannot be read or parsed, or a key or value is wrong.
+    """
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise SabreConfigError(f"cannot read the SABRE config: {exc.strerror}",
+                               file=str(path)) from exc
+    try:
+        node = yaml.compose(text, Loader=yaml.SafeLoader)
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        raise SabreConfigError(f"invalid YAML: {getattr(exc, 'problem', exc)}", file=str(path),
+                               line=None if mark is None else mark.line + 1) from exc
+    lines = _key_lines(node) if node is not None else {}
+    data = {} if data is None else data
+    if overrides:
+        if not isinstance(data, dict):
+            raise SabreConfigError("expected a mapping at the top level", file=str(path))
+        data = dict(data)
+        for key, value in overrides.items():
+            if isinstance(value, dict) and isinstance(data.get(key), dict):
+                data[key] = {**data[key], **value}
+            else:
+                data[key] = value
+    return config_from_dict(data, file=str(path), lines=lines)
+
+
+def config_to_dict(cfg: SabreConfig) -> dict:
+    """The configuration as a plain mapping (what ``sabre.yml`` would hold)."""
+    out = dataclasses.asdict(cfg)
+    out.pop("source", None)
+    return out

@@ -1,0 +1,61 @@
+"""Exceptions of the sabre package (DESIGN.md section 11, habit 1)."""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Iterable
+
+__all__ = ["SabreError", "SabreConfigError", "CheckpointError", "close_matches"]
+
+
+class SabreError(ValueError):
+    """Root of every error that sabre raises on bad user input."""
+
+
+class SabreConfigError(SabreError):
+    """A SABRE configuration file or dictionary is malformed.
+
+    Parameters
+    ----------
+    message : str
+        What is wrong, naming the bad value.
+    key : str, optional
+        Dotted path of the offending key, e.g. ``"speciation.target_species"``.
+    file : str, optional
+        Configuration file the key was read from.
+    line : int, optional
+        1-based line of the key in ``file``.
+
+    Attributes
+    ----------
+    key, file, line
+        As given; ``None`` when unknown.
+    """
+
+    def __init__(
+        self,
+        message: str,
+        key: str | None = None,
+        file: str | None = None,
+        line: int | None = None,
+    ) -> None:
+        self.key = key
+        self.file = file
+        self.line = line
+        where = ""
+        if file is not None:
+            where = f"{file}:{line}: " if line is not None else f"{file}: "
+        what = f"key {key!r}: " if key else ""
+        super().__init__(where + what + message)
+
+
+class CheckpointError(SabreError):
+    """A checkpoint file is missing, unreadable or of another format version."""
+
+
+def close_matches(word: str, candidates: Iterable[str]) -> str:
+    """Return a " (did you mean ...?)" hint for a misspelt name, or an empty string."""
+    matches = difflib.get_close_matches(word, list(candidates), n=3, cutoff=0.6)
+    if not matches:
+        return ""
+    return " (did you mean " + ", ".join(repr(m) for m in matches) + "?)"

@@ -1,0 +1,58 @@
+"""The innovation registry shared by a population (NEAT's historical markings).
+
+Every structural gene (a node or an edge of the top-level graph) gets an integer
+innovation id from the registry. The id is a function of what the gene *is*, not of
+who created it: the same edge, or the same split of the same edge, gets the same id
+in any genome, so crossover and the compatibility distance can align genes by id.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Hashable
+
+__all__ = ["InnovationRegistry"]
+
+
+class InnovationRegistry:
+    """Hands out innovation ids for structural events, deterministically.
+
+    Keys are plain tuples such as ``("node", "init", name)``, ``("edge", src, sport,
+    dst, dport)`` or ``("split", edge_id, type, k)``; an id is assigned in the order
+    keys are first seen, so a run is reproducible from its seed.
+
+    Attributes
+    ----------
+    next_id : int
+        The id the next new key gets.
+    """
+
+    def __init__(self) -> None:
+        self._ids: dict[Hashable, int] = {}
+        self.next_id = 0
+
+    def get(self, key: Hashable) -> int:
+        """Return the id of ``key``, assigning the next free one on first sight."""
+        found = self._ids.get(key)
+        if found is None:
+            found = self.next_id
+            self._ids[key] = found
+            self.next_id += 1
+        return found
+
+    def lookup(self, key: Hashable) -> int | None:
+        """Id of ``key``, or ``None`` if it has never been registered."""
+        return self._ids.get(key)
+
+    def __len__(self) -> int:
+        return len(self._ids)
+
+    def __contains__(self, key: Hashable) -> bool:
+        return key in self._ids
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, InnovationRegistry):
+            return NotImplemented
+        return self._ids == other._ids and self.next_id == other.next_id
+
+    def __repr__(self) -> str:
+        return f"InnovationRegistry({len(self)} innovations)"
