@@ -39,6 +39,9 @@ class LocomotionEnvironment(Environment):
     seed : int, optional
         Seed of the sequence of start-pose noise seeds (one per episode; the noise is
         off unless ``StartPoseNoise`` > 0).
+    config_dir : str, optional
+        Folder that relative file names of the keys are looked up in first (the config
+        runner passes the configuration file's folder).
     **keys
         Configuration keys (see :mod:`locomotion_env.config`).
 
@@ -49,10 +52,11 @@ class LocomotionEnvironment(Environment):
     """
 
     def __init__(self, config: EnvConfig | Mapping | str | Path | None = None,
-                 seed: int | None = None, **keys: Any) -> None:
+                 seed: int | None = None, config_dir: str | None = None, **keys: Any) -> None:
         if config is not None and keys:
             raise EnvConfigError("give either config or configuration keys, not both")
-        self.config = as_config(config) if config is not None else EnvConfig.from_mapping(keys)
+        self.config = (as_config(config) if config is not None
+                       else EnvConfig.from_mapping(keys, base_dir=config_dir))
         self.seed = seed
         self.robot: RobotModel | None = None
         self.metrics_: EpisodeMetrics | None = None

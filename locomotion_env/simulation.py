@@ -14,7 +14,7 @@ from __future__ import annotations
 import math
 import os
 from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import mujoco
 import numpy as np
@@ -30,6 +30,9 @@ __all__ = ["Outcome", "StepSimulator", "RolloutRunner", "CHUNK_SECONDS", "scan_c
 CHUNK_SECONDS = 1.0
 
 _FULL = mujoco.mjtState.mjSTATE_FULLPHYSICS
+_BLOCK = 500  # steps of raw rows turned into signals at once
+_SMALL = 16  # chunks up to this many steps are scanned in plain Python
+_SIGNAL_FIELDS = tuple(f.name for f in fields(Signals))
 
 
 @dataclass
@@ -87,23 +90,52 @@ def scan_chunk(times: np.ndarray, sensordata: np.ndarray, first_step: int, robot
         Failure text for a "failure" event.
     """
     dt = robot.model.opt.timestep
-    n = min(int(times.shape[0]), limit)
+    n = max(0, min(int(times.shape[0]), limit))
+    lay = robot.layout
+    if n <= _SMALL:
+        return _scan_small(times, sensordata, first_step, n, dt, lay)
     expected = (first_step + 1 + np.arange(n)) * dt
     bad = ~(np.abs(times[:n] - expected) <= 0.5 * dt)
     f = int(np.argmax(bad)) if bad.any() else n
-    lay = robot.layout
     ngc = sensordata[:f, lay.ground] - sensordata[:f, lay.foot_contact].sum(axis=1)
     hit = ngc > 0.5
     if hit.any():
         return int(np.argmax(hit)), "collision", ""
     if f < n:
-        t = (first_step + f) * dt
-        return f, "failure", f"simulation diverged at t = {t:.3f} s (MuJoCo warning or non-finite state)"
+        return f, "failure", _diverged(first_step + f, dt)
+    return n, None, ""
+
+
+def _diverged(step: int, dt: float) -> str:
+    return f"simulation diverged at t = {step * dt:.3f} s (MuJoCo warning or non-finite state)"
+
+
+def _scan_small(times, sensordata, first_step, n, dt, lay) -> tuple[int, str | None, str]:
+    """:func:`scan_chunk` for a few rows in plain Python (the step path's 5 per call)."""
+    t = times[:n].tolist()
+    ground = sensordata[:n, lay.ground].tolist()
+    feet = sensordata[:n, lay.foot_contact].tolist()
+    f = n
+    for j in range(n):
+        if not abs(t[j] - (first_step + 1 + j) * dt) <= 0.5 * dt:
+            f = j
+            break
+    for j in range(f):
+        if ground[j] - sum(feet[j]) > 0.5:
+            return j, "collision", ""
+    if f < n:
+        return f, "failure", _diverged(first_step + f, dt)
     return n, None, ""
 
 
 class _Recorder:
-    """Collects chunks of one episode and builds its Outcome."""
+    """Collects the recorded chunks of one episode and builds its Outcome.
+
+    Raw rows are buffered and turned into signals in blocks of at least
+    :data:`_BLOCK` steps, so that the step path (5 rows per control step) does not pay
+    numpy's per-call overhead 3000 times an episode. Signals are row-wise, so blocking
+    does not change a single bit.
+    """
 
     def __init__(self, robot: RobotModel, record_states: bool) -> None:
         self.robot = robot
@@ -112,34 +144,59 @@ class _Recorder:
         self.collision_step: int | None = None
         self.failure = ""
         self.steps = 0
+        self._pending_sens: list[np.ndarray] = []
+        self._pending_speed: list[np.ndarray] = []
+        self._pending_rows = 0
 
     def add(self, states: np.ndarray, sensordata: np.ndarray, limit: int,
             limit_reason: str = "") -> bool:
         """Scan and store a chunk; return True when the episode has ended."""
         robot = self.robot
         keep, event, reason = scan_chunk(states[:, 0], sensordata, self.steps, robot, limit)
-        speed = states[:keep, robot.state_qvel_slice][:, robot.dof_adr]
-        self.parts.append(derive_signals(sensordata[:keep], speed, robot.layout,
-                                         robot.config.foot_pos_z))
+        self._pending_sens.append(sensordata[:keep].copy())
+        self._pending_speed.append(states[:keep, robot.state_qvel_slice][:, robot.dof_adr])
+        self._pending_rows += keep
         if self.states is not None:
             self.states.append(states[:keep].copy())
         first = self.steps
         self.steps += keep
+        done = True
         if event == "collision":
             self.collision_step = first + keep
-            return True
-        if event == "failure":
+        elif event == "failure":
             self.failure = reason
-            return True
-        if keep < states.shape[0] and limit_reason:
+        elif keep < states.shape[0] and limit_reason:
             self.failure = limit_reason
-            return True
-        return self.steps >= robot.config.n_steps
+        else:
+            done = self.steps >= robot.config.n_steps
+        if done or self._pending_rows >= _BLOCK:
+            self._flush()
+        return done
+
+    def _flush(self) -> None:
+        if not self._pending_sens:
+            return
+        sens = (self._pending_sens[0] if len(self._pending_sens) == 1
+                else np.concatenate(self._pending_sens))
+        speed = (self._pending_speed[0] if len(self._pending_speed) == 1
+                 else np.concatenate(self._pending_speed))
+        self.parts.append(derive_signals(sens, speed, self.robot.layout, self.robot.config.foot_pos_z))
+        self._pending_sens, self._pending_speed, self._pending_rows = [], [], 0
+
+    def last(self, n: int) -> Signals | None:
+        """Signals of the last ``n`` recorded steps."""
+        self._flush()
+        if not self.parts:
+            return None
+        tail = self.parts[-1]
+        size = len(tail)
+        return Signals(**{f: getattr(tail, f)[max(0, size - n):] for f in _SIGNAL_FIELDS})
 
     def fail(self, reason: str) -> None:
         self.failure = reason
 
     def outcome(self) -> Outcome:
+        self._flush()
         if self.parts:
             signals = Signals.concatenate(self.parts) if len(self.parts) > 1 else self.parts[0]
         else:
@@ -282,9 +339,9 @@ class StepSimulator:
 
     def last_signals(self) -> Signals | None:
         """Signals of the physics steps of the last control step (None before the first)."""
-        if self._rec is None or not self._rec.parts:
+        if self._rec is None or self._control_step == 0:
             return None
-        return self._rec.parts[-1]
+        return self._rec.last(self.robot.config.n_substeps)
 
     def outcome(self) -> Outcome:
         """Signals and end of the episode run so far."""

@@ -163,3 +163,21 @@ def test_undriven_actuators_hold_zero(robot):
     targets = bound.act(0.0, np.zeros(len(robot.observation_names)))
     assert targets[robot.actuator_names.index("fl_knee")] == 0.4
     assert np.count_nonzero(targets) == 1
+
+
+def test_config_runner_builds_the_environment_from_listing_2(tmp_path):
+    from bolero_core import config as runner_config
+
+    robot = tmp_path / "my_robot.xml"
+    robot.write_text((ROBOTS / "easy4.xml").read_text())
+    path = tmp_path / "run.yml"
+    path.write_text("Environment:\n"
+                    "  type: locomotion_environment\n"
+                    "  MaxTime: 1000\n"
+                    "  EvaluationCountdown: 500\n"
+                    "  RobotScene: my_robot.xml\n")
+    objects = runner_config.from_dict(runner_config.load(path))
+    env = objects["Environment"]
+    assert isinstance(env, le.LocomotionEnvironment)
+    env.init()
+    assert env.robot.robot_path == robot.resolve()  # found next to the config file

@@ -212,3 +212,42 @@ def test_population_of_graphs_matches_single_evaluations():
         single = le.OpenLoop(lambda t, a=amp: {"fl_knee": a * np.sin(2 * np.pi * t),
                                                "fr_knee": a * np.sin(2 * np.pi * t)})
         assert result.fitness == le.evaluate(single, {"MaxTime": 1500})[0]
+
+
+class KneeReflex:
+    """A closed-loop bolero Behavior: bends the knees in proportion to the torso pitch."""
+
+    def init(self, n_inputs, n_outputs):
+        self.n_outputs = n_outputs
+        self.obs = np.zeros(n_inputs)
+
+    def set_meta_parameters(self, keys, meta_parameters):
+        pass
+
+    def set_inputs(self, inputs):
+        self.obs[:] = inputs
+
+    def step(self):
+        pass
+
+    def get_outputs(self, outputs):
+        outputs[:] = 0.0
+        outputs[3::4] = 0.2 + 2.0 * self.obs[34]  # knees; obs[34] is the pitch
+
+
+def test_behaviors_are_closed_loop_and_match_a_callable():
+    from bolero_core.representation import ConstantBehavior
+
+    fitness, m = le.evaluate(ConstantBehavior(), {"MaxTime": 1500})
+    assert fitness == le.evaluate(lambda t, o: np.zeros(16), {"MaxTime": 1500})[0]
+    reflex = KneeReflex()
+    robot = le.load_robot(le.EnvConfig.from_mapping({"MaxTime": 1500}))
+    assert robot.observation_names[34] == "pitch"
+    assert not le.bind_controller(reflex, robot).open_loop
+
+    def same(t, obs):
+        out = np.zeros(16)
+        out[3::4] = 0.2 + 2.0 * obs[34]
+        return out
+
+    assert le.evaluate(reflex, {"MaxTime": 1500})[0] == le.evaluate(same, {"MaxTime": 1500})[0]
