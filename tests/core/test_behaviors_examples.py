@@ -24,7 +24,6 @@ def test_obstacle_avoidance_listing_1_learns(tmp_path):
     Measured with seed 0: first episode about -4200, final path about -680
     (the straight line through the obstacles costs about -4200).
     """
-    pytest.importorskip("bolero_core.controller")  # the Controller lands separately
     example = load("obstacle_avoidance")
     rewards, paths, env, final = example.listing_1(n_episodes=500, random_state=0)
     assert len(rewards) == 500
