@@ -21,8 +21,7 @@ def load(name: str):
 def test_obstacle_avoidance_listing_1_learns(tmp_path):
     """500 episodes: the final path is at least 4 times cheaper than the first episode's.
 
-    Measured with seed 0: first episode about -4200, final path about -680
-    (the straight line through the obstacles costs about -4200).
+    Measured with seed 0: first episode -4213, final path -684 (6.2 times cheaper).
     """
     example = load("obstacle_avoidance")
     rewards, paths, env, final = example.listing_1(n_episodes=500, random_state=0)
@@ -30,10 +29,11 @@ def test_obstacle_avoidance_listing_1_learns(tmp_path):
     final_path = paths[-1]
     assert final > rewards[0] / 4.0, f"first {rewards[0]:.0f}, final {final:.0f}"
     assert final > -1000.0
-    # the final path reaches the goal and keeps out of the obstacles' cores
+    # the final path reaches the goal and stays outside the obstacles (radius 0.1; measured
+    # closest distance 0.133)
     assert np.linalg.norm(final_path[-1, :2] - 1.0) < 0.05
     distances = np.linalg.norm(final_path[:, np.newaxis, :2] - np.array(example.OBSTACLES), axis=2)
-    assert distances.min() > 0.05
+    assert distances.min() > 0.1
     example.plot(rewards, paths, env, tmp_path / "figure3.png")
     assert (tmp_path / "figure3.png").stat().st_size > 10_000
 
