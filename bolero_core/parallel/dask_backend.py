@@ -7,9 +7,11 @@ released as soon as its results are read, so a population larger than the
 cluster never becomes one huge graph and scheduler memory stays flat.
 
 Dask re-runs the tasks of a lost worker by itself (up to
-``distributed.scheduler.allowed-failures`` times); an evaluation past its
-timeout is cancelled, the worker running it is killed (its nanny starts a new
-one) and the evaluation retried, then recorded as failed.
+``distributed.scheduler.allowed-failures`` times); an evaluation Dask gives up
+on gets one more such round under a new key (it may have been a bystander),
+then is recorded as failed. An evaluation past its timeout is cancelled, the
+worker running it is killed (its nanny starts a new one) and the evaluation
+retried, then recorded as failed.
 """
 
 from __future__ import annotations
@@ -52,6 +54,9 @@ LOCAL_CLUSTER_CONFIG = {
     "distributed.admin.system-monitor.interval": "5s",
     "distributed.worker.memory.monitor-interval": "1s",
     "distributed.scheduler.work-stealing": False,
+    # Assign a worker only the task it runs: a task merely queued on a worker that dies
+    # would count that death against itself (Dask's allowed-failures).
+    "distributed.scheduler.worker-saturation": 1.0,
 }
 
 # key -> monotonic start time of the chunks running in this worker process
@@ -191,8 +196,8 @@ class DaskEvaluator(Evaluator):
             ) from exc
 
     def worker_pids(self) -> dict[str, int]:
-        """Process id of each worker, by worker address."""
-        return self.client.run(os.getpid)
+        """Process id of each worker that answers, by worker address."""
+        return self.client.run(os.getpid, on_error="ignore")
 
     def n_threads(self) -> int:
         """Threads of all workers connected now."""
@@ -214,7 +219,7 @@ class DaskEvaluator(Evaluator):
             chunk = max(1, -(-len(candidates) // (2 * threads)))
         ledger = Ledger(
             n=len(candidates), chunk_size=chunk, timeout=self.timeout, retries=self.retries,
-            max_losses=3, failure_fitness=self.failure_fitness, stats=self.stats,
+            max_losses=2, failure_fitness=self.failure_fitness, stats=self.stats,
         )
         done: queue.Queue = queue.Queue()
         in_flight: dict[str, tuple[Any, tuple[int, ...], float]] = {}
@@ -281,9 +286,11 @@ class DaskEvaluator(Evaluator):
         try:
             results = future.result()
         except KilledWorker:
-            # Dask re-ran it on other workers already: this candidate kills workers.
-            logger.warning("evaluations %s killed their Dask workers repeatedly", list(job))
-            ledger.lost(job, "Dask gave up after repeated worker deaths", final=True)
+            # Dask re-ran it after each death already. It may still be innocent (it ran
+            # beside, or was queued on, a worker another task killed): one more round
+            # under a new key, then it counts as a candidate that kills its workers.
+            logger.warning("evaluations %s were on Dask workers that died repeatedly", list(job))
+            ledger.lost(job, "Dask gave up after repeated worker deaths")
         except Exception as error:  # infrastructure only: the task's own errors are results
             logger.warning("evaluations %s were lost (%s: %s); running them again",
                            list(job), type(error).__name__, error)
@@ -305,7 +312,10 @@ class DaskEvaluator(Evaluator):
             if not isinstance(keys, dict):
                 continue
             for key, seconds in keys.items():
-                if key in suspects and seconds > ledger.deadline(in_flight[key][1]):
+                # A key may show on two workers (an old attempt still running on a worker
+                # Dask gave up on): handle it once.
+                if key in suspects and key in in_flight \
+                        and seconds > ledger.deadline(in_flight[key][1]):
                     future, job, _ = in_flight.pop(key)
                     future.cancel()
                     logger.warning("evaluations %s ran past %g s on %s; stopping them",

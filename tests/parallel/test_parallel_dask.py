@@ -83,9 +83,9 @@ def test_a_hung_evaluation_is_retried_once_then_failed(client, tmp_path, batch):
         assert fitnesses(others) == expected(candidates[:3] + candidates[4:], seeds[:3] + seeds[4:])
         assert ev.stats.timeouts == 2
         # The hung worker processes were killed, not left sleeping.
-        hung = started_pids(tmp_path, 3.0)
-        client.wait_for_workers(2, timeout=60)
-        assert not set(hung) & set(ev.worker_pids().values())
+        hung = set(started_pids(tmp_path, 3.0))
+        wait_for(lambda: len(pids := set(ev.worker_pids().values())) == 2 and not hung & pids,
+                 timeout=60, what="two fresh workers")
 
 
 def test_a_task_the_workers_cannot_load_is_one_clear_error(client):
@@ -105,3 +105,30 @@ def test_make_evaluator_builds_a_dask_evaluator_from_an_address(cluster):
 def test_an_unreachable_scheduler_is_one_clear_error():
     with pytest.raises(ParallelError, match="cannot reach the Dask scheduler"):
         DaskEvaluator(QuadraticTask(), "tcp://127.0.0.1:9", connect_timeout=0.5)
+
+
+def _set_allowed_failures(client, n: int) -> int:
+    def swap(dask_scheduler, n=n):
+        old, dask_scheduler.allowed_failures = dask_scheduler.allowed_failures, n
+        return old
+
+    return client.run_on_scheduler(swap)
+
+
+@pytest.mark.slow
+def test_a_candidate_that_kills_every_worker_is_failed_bystanders_are_not(client, tmp_path):
+    candidates = [float(c) for c in range(8)]
+    seeds = list(range(8))
+    old = _set_allowed_failures(client, 1)  # Dask gives up after 2 deaths
+    try:
+        with DaskEvaluator(ProbeTask(tmp_path, crash_on=2.0), client) as ev:
+            results = ev.map(candidates, seeds)
+    finally:
+        _set_allowed_failures(client, old)
+    assert results[2].failed and "repeated worker deaths" in results[2].error
+    assert results[2].fitness == ev.failure_fitness
+    # Two rounds of Dask's retries, each with 2 attempts.
+    assert len(started_pids(tmp_path, 2.0)) == 4
+    others = [r for i, r in enumerate(results) if i != 2]
+    assert not any(r.failed for r in others)
+    assert fitnesses(others) == expected(candidates[:2] + candidates[3:], seeds[:2] + seeds[3:])

@@ -151,14 +151,17 @@ def test_close_stops_the_workers():
 
 
 def test_an_interrupted_batch_leaves_no_stale_results(tmp_path):
-    def interrupt(signum, frame):
-        raise KeyboardInterrupt
-
     task = ProbeTask(tmp_path, hang_on=1.0, hang_seconds=60.0)
+
+    def interrupt(signum, frame):  # Ctrl-C once candidate 1 hangs in a worker
+        if started_pids(tmp_path, 1.0):
+            raise KeyboardInterrupt
+
     with ProcessPoolEvaluator(task, n_workers=2) as ev:
+        ev.worker_pids()
         previous = signal.signal(signal.SIGALRM, interrupt)
         try:
-            signal.setitimer(signal.ITIMER_REAL, 0.5)
+            signal.setitimer(signal.ITIMER_REAL, 0.1, 0.1)
             with pytest.raises(KeyboardInterrupt):
                 ev.map([0.0, 1.0, 2.0, 3.0], [0, 1, 2, 3])
         finally:
