@@ -309,7 +309,8 @@ class Sabre:
         offspring: list[Genome] = []
         for sp, n in zip(self.species, counts, strict=True):
             members = sort_by_fitness(sp.members)
-            n_elite = min(sel.elitism, n, len(members))
+            # a species with several slots always gets at least one new child
+            n_elite = min(sel.elitism, len(members), n - 1 if n > 1 else 0)
             for elite in members[:n_elite]:
                 if sel.reevaluate_elites:
                     elite = elite.copy()

@@ -56,7 +56,8 @@ def reflect_into_bounds(x: np.ndarray, lower: np.ndarray, upper: np.ndarray,
     if mode == "reflect":
         both = np.isfinite(lower) & np.isfinite(upper) & (upper > lower)
         span = np.where(both, upper - lower, 1.0)
-        t = np.mod(x - lower, 2.0 * span)
+        with np.errstate(invalid="ignore"):  # infinite bounds: masked out below
+            t = np.mod(x - lower, 2.0 * span)
         folded = lower + np.where(t <= span, t, 2.0 * span - t)
         x = np.where(both, folded, x)
         x = np.where(~both & np.isfinite(lower) & (x < lower), 2.0 * lower - x, x)

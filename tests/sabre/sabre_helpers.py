@@ -1,0 +1,53 @@
+"""Small graphs and tasks shared by the SABRE tests."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from bagel import Graph, InputPort, ParameterSpec
+from sabre.tasks import SignalFitTask, pattern_graph, target_pattern
+
+#: A two-kernel joint trajectory that one kernel cannot follow.
+TWO_KERNELS = [(0.5, 0.3, 0.08, 0.12), (-0.3, 0.75, 0.1, 0.05)]
+TWO_KERNEL_OFFSET = 0.1
+#: Start points: kernels spread over the cycle, as the CPG generator does.
+START_KERNELS = [(0.2, 0.25, 0.1, 0.1), (0.2, 0.75, 0.1, 0.1)]
+
+
+def phase_grid(n: int = 50) -> np.ndarray:
+    """One cycle of phase samples, shape (n,)."""
+    return np.arange(n) / n
+
+
+def two_kernel_task() -> SignalFitTask:
+    """Fit the two-kernel target over one cycle (fitness: RMSE in rad)."""
+    phase = phase_grid()
+    return SignalFitTask(target_pattern(phase, TWO_KERNELS, TWO_KERNEL_OFFSET), phase)
+
+
+def start_pattern(n_kernels: int) -> Graph:
+    """A pattern graph with ``n_kernels`` kernels at the start values."""
+    return pattern_graph(START_KERNELS[:n_kernels], 0.0)
+
+
+def small_network() -> Graph:
+    """Two inputs, three function nodes (one with a self-loop), one output, no sub-graphs.
+
+    The bias of ``mix.in1`` is declared (bounded), the rest is not.
+    """
+    g = Graph(source="<small network>")
+    x = g.add_node("INPUT", "x")
+    y = g.add_node("INPUT", "y")
+    s = g.add_node("SIN", "s")
+    m = g.add_node("PIPE", "mix", inputs=[InputPort("in1", "SUM", bias=0.5)])
+    acc = g.add_node("TANH", "acc")
+    out = g.add_node("OUTPUT", "out")
+    g.add_edge(x.id, 0, s.id, 0, 2.0)
+    g.add_edge(s.id, 0, m.id, 0, 1.0)
+    g.add_edge(y.id, 0, m.id, 0, -1.0)
+    g.add_edge(m.id, 0, acc.id, 0, 0.5)
+    g.add_edge(acc.id, 0, acc.id, 0, 0.9)
+    g.add_edge(acc.id, 0, out.id, 0, 1.0)
+    g.parameters["mix.in1.bias"] = ParameterSpec(-1.0, 1.0)
+    g.validate()
+    return g
