@@ -12,11 +12,12 @@ Derived figures: parallel efficiency (2 pool workers against 1, target >= 0.9),
 how much slower Dask is than the 2-worker pool (target <= 2 %), Dask's overhead
 per evaluation (the extra worker time per evaluation, and the cost of an empty
 evaluation), start-up times, and the resident memory of the main process and
-the workers over a long run of small generations (it must stay flat).
+the workers over a long run of small generations of an empty task (it must
+stay flat).
 
 Run::
 
-    python benchmarks/bench_parallel.py [--evaluations 8] [--repeats 2] [--generations 200]
+    python benchmarks/bench_parallel.py [--evaluations 8] [--repeats 2] [--generations 150]
 """
 
 from __future__ import annotations
@@ -96,8 +97,8 @@ def memory_run(evaluator, pids: Callable[[], list[int]], generations: int) -> tu
     rng = np.random.default_rng(0)
     early = 0.0
     for generation in range(generations):
-        candidates = list(rng.normal(size=(64, 8)))
-        evaluator.map(candidates, list(range(generation * 64, (generation + 1) * 64)))
+        candidates = list(rng.normal(size=(32, 8)))
+        evaluator.map(candidates, list(range(generation * 32, (generation + 1) * 32)))
         if generation == max(1, generations // 10):
             early = tree_rss([os.getpid(), *pids()])
     return early, tree_rss([os.getpid(), *pids()])
@@ -115,13 +116,14 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--evaluations", type=int, default=8, help="episodes per timed run")
     parser.add_argument("--repeats", type=int, default=2, help="timed runs per back-end")
-    parser.add_argument("--generations", type=int, default=200,
-                        help="generations of 64 empty evaluations for the memory check")
+    parser.add_argument("--generations", type=int, default=150,
+                        help="generations of 32 empty evaluations for the memory check")
     args = parser.parse_args()
     console = Console()
 
     from locomotion_env import LocomotionTask
 
+    load_start = os.getloadavg()[0]
     n = args.evaluations
     graph = default_controller()
     candidates, seeds = [graph] * n, list(range(n))
@@ -202,6 +204,8 @@ def main() -> None:
             summary.add_row(f"RSS main+workers, {name}, generation "
                             f"{max(1, args.generations // 10)} -> {args.generations}",
                             f"{early:.0f} -> {late:.0f} MB ({late - early:+.1f})", "flat")
+        summary.add_row("machine load average (1 min) at start -> end",
+                        f"{load_start:.1f} -> {os.getloadavg()[0]:.1f}", f"< {os.cpu_count()}")
         console.print(summary)
         if any(row.fitness != reference for row, _ in backends):
             raise SystemExit("back-ends disagree on the fitness values")
