@@ -57,6 +57,15 @@ def test_ledger_splits_a_chunk_whose_worker_died_without_blame():
     assert ledger.results[1].failed and "signal 9" in ledger.results[1].error
 
 
+def test_ledger_splits_a_timed_out_chunk_and_gives_each_its_own_attempts():
+    ledger = _ledger(n=2, chunk=2, retries=1)
+    ledger.timed_out(ledger.next_job())
+    assert [ledger.next_job(), ledger.next_job()] == [(0,), (1,)]
+    ledger.timed_out((0,))
+    assert ledger.next_job() == (0,) and not ledger.done  # the chunk's timeout did not count
+    assert ledger.stats.timeouts == 2
+
+
 def test_ledger_fails_at_once_when_the_engine_retried_already():
     ledger = _ledger(n=1, max_losses=5)
     ledger.lost(ledger.next_job(), "gave up", final=True)
