@@ -43,6 +43,7 @@ ARGUMENTS = {
     "cartesian_dmp_behavior": lambda: {"n_features": 5},
     "dmp_sequence": lambda: {"n_dmps": 2, "execution_times": [0.2, 0.3], "n_features": 5},
     "promp_behavior": lambda: {"n_features": 5},
+    "sabre_behavior_search": lambda: {"population_size": 3},  # compiling graphs is slow
 }
 # name -> (n_inputs, n_outputs) for behaviours with fixed sizes
 BEHAVIOR_SIZES = {"dmp_behavior": (6, 6), "cartesian_dmp_behavior": (7, 7),
@@ -53,7 +54,13 @@ SEARCH_ENVIRONMENTS = {
                                                  "env_kwargs": {"is_slippery": False}}),
     "contextual_black_box_search": ("contextual_objective_function", {"random_state": 0}),
     "just_contextual_optimizer": ("contextual_objective_function", {"random_state": 0}),
+    # SABRE's default graph has 16 outputs and no inputs: 16 parameters, one step
+    "sabre_behavior_search": ("objective_function", {"n_params": 16, "random_state": 0}),
 }
+# alias -> the registered name it duplicates (the paper's Listing 2 misspelling)
+ALIASES = {"sabre_behaivor_search": "sabre_behavior_search"}
+# name -> episodes a behaviour search learns in the protocol (default 8)
+SEARCH_EPISODES = {"sabre_behavior_search": 3}
 # name -> why it does not conform yet (reported to its owner; xfail, not strict)
 KNOWN_FAILURES = {
     "locomotion_environment": "after init it holds a mujoco Rollout, which cannot be pickled",
@@ -68,6 +75,9 @@ def build(name):
         factory = registry.lookup(name)
     except RegistryError as exc:
         pytest.skip(f"{name}: {exc}")
+    original = _first_name_of(name, factory)
+    if original != name:
+        pytest.skip(f"{name} is an alias of {original}, which is tested")
     kwargs = ARGUMENTS.get(name, dict)()
     try:
         params = inspect.signature(factory).parameters
@@ -79,6 +89,18 @@ def build(name):
     if name == "skopt_optimizer":
         pytest.importorskip("skopt", reason="scikit-optimize is not installed")
     return factory(**kwargs)
+
+
+def _first_name_of(name, factory):
+    """The name under which the same component is tested (aliases are tested once)."""
+    target = ALIASES.get(name)
+    if target is not None:
+        try:
+            if registry.lookup(target) is factory:
+                return target
+        except RegistryError:
+            pass
+    return name
 
 
 def run_optimizer(opt):
@@ -155,7 +177,8 @@ def run_search(search, name, tmp_path):
     env_name, env_args = SEARCH_ENVIRONMENTS.get(name, ("objective_function", {"random_state": 0}))
     env = registry.make(env_name, **env_args)
     cls = ContextualController if isinstance(search, ContextualBehaviorSearch) else Controller
-    controller = cls(environment=env, behavior_search=search, n_episodes=8)
+    controller = cls(environment=env, behavior_search=search,
+                     n_episodes=SEARCH_EPISODES.get(name, 8))
     history = controller.learn()
     if isinstance(search, ContextualBehaviorSearch):
         template = search.get_best_behavior_template()
