@@ -201,14 +201,17 @@ class LocomotionTask:
             self._runner = None
 
     def __call__(self, candidate: Any, seed: int) -> EvaluationResult:
-        """Score one controller; never raises for a bad candidate (a failed result instead)."""
-        return self.evaluate_batch([candidate], [seed])[0]
+        """Score one controller on the calling thread (one core, as a process-pool worker
+        should); never raises for a bad candidate (a failed result instead)."""
+        return self.evaluate_batch([candidate], [seed], serial=True)[0]
 
-    def evaluate_batch(self, candidates: Sequence[Any], seeds: Sequence[int]) -> list[EvaluationResult]:
+    def evaluate_batch(self, candidates: Sequence[Any], seeds: Sequence[int],
+                       serial: bool = False) -> list[EvaluationResult]:
         """Score controllers, results in input order.
 
-        Open-loop candidates are simulated together with threaded ``mujoco.rollout``;
-        closed-loop ones are stepped one after another.
+        Open-loop candidates are simulated together with threaded ``mujoco.rollout``
+        (on the calling thread with ``serial=True``); closed-loop ones are stepped one
+        after another.
         """
         if len(candidates) != len(seeds):
             raise ValueError(f"got {len(candidates)} candidates but {len(seeds)} seeds")
@@ -226,14 +229,14 @@ class LocomotionTask:
             except Exception as exc:  # noqa: BLE001 - no exception escapes an evaluation
                 results[i] = _result(failed_metrics(f"{type(exc).__name__}: {exc}"))
         if batch:
-            self._run_open_loop(batch, results)
+            self._run_open_loop(batch, results, serial)
         return results  # type: ignore[return-value]
 
-    def _run_open_loop(self, batch, results) -> None:
+    def _run_open_loop(self, batch, results, serial: bool = False) -> None:
         robot = self.robot
+        runner = _serial_runner(robot) if serial else self._batch_runner()
         try:
-            outcomes = self._batch_runner().run([b[1] for b in batch],
-                                                np.stack([b[2] for b in batch]))
+            outcomes = runner.run([b[1] for b in batch], np.stack([b[2] for b in batch]))
         except Exception as exc:  # noqa: BLE001
             for b in batch:
                 results[b[0]] = _result(failed_metrics(f"rollout raised {type(exc).__name__}: {exc}"))
