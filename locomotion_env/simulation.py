@@ -7,6 +7,11 @@ so a controller gets bit-identical signals on either path. An episode ends at th
 first non-foot ground contact (collision), at a diverged simulation (MuJoCo resets the
 state after a warning, or ``rollout`` stops on one: either way the simulated time is
 wrong) or at an invalid action, or after ``MaxTime``.
+
+Limitation: ``rollout`` clears MuJoCo's warning counters at the start of each call, so a
+warning that does *not* reset the state (an arena overflow, say) and falls on the last
+step of a call is not seen. The warnings of a diverging simulation (bad qpos, qvel or
+qacc) reset the state and are always caught.
 """
 
 from __future__ import annotations

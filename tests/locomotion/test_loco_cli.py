@@ -27,6 +27,11 @@ def short_env(tmp_path):
     return path
 
 
+def test_commands_are_listed(capsys):
+    code, out, _ = run(capsys, "--help")
+    assert code == 0 and "eval" in out and "replay" in out
+
+
 def test_eval_json_prints_fitness_and_every_term(capsys, short_env):
     import bagel
 
