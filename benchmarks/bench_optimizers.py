@@ -18,15 +18,20 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
 import sys
 import time
 from collections.abc import Callable
 from pathlib import Path
 
-import numpy as np
+# one BLAS thread: on a shared, loaded machine multi-threaded BLAS makes the small
+# linear algebra of the optimizers up to 75 times slower (must precede numpy's import)
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
-from bolero_core.environment.bbob import FUNCTIONS
-from bolero_core.optimizer import (
+import numpy as np  # noqa: E402
+
+from bolero_core.environment.bbob import FUNCTIONS  # noqa: E402
+from bolero_core.optimizer import (  # noqa: E402
     ACMESOptimizer,
     BIPOPCMAESOptimizer,
     CEMOptimizer,

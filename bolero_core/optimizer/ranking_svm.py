@@ -67,12 +67,7 @@ class RankingSVM:
         jitter = 1e-10 * max(np.trace(Q) / len(Q), np.finfo(float).tiny)
         L = np.linalg.cholesky(Q + jitter * np.eye(n - 1))
         b = self.epsilon * solve_triangular(L, np.ones(n - 1), lower=True)
-        try:
-            alpha = nnls(L.T, b, maxiter=20 * n)[0]
-        except RuntimeError:  # ill-conditioned: fall back to the slower, robust solver
-            alpha = np.full(n - 1, np.inf)
-        if np.any(alpha > costs):  # the cost bounds are huge and rarely bind
-            alpha = lsq_linear(L.T, b, bounds=(np.zeros(n - 1), costs), method="bvls").x
+        alpha = _bounded_least_squares(L.T, b, costs)
         self.alpha_ = alpha
         return self
 
@@ -83,3 +78,32 @@ class RankingSVM:
             raise ValueError(f"Expected {self.X_.shape[1]} dimensions, got {X.shape[1]}")
         K = self._kernel(self.X_, X)
         return self.alpha_ @ (K[:-1] - K[1:])
+
+
+def _bounded_least_squares(A: np.ndarray, b: np.ndarray, upper: np.ndarray,
+                           max_rounds: int = 20) -> np.ndarray:
+    """``argmin ||A x - b||`` subject to ``0 <= x <= upper``.
+
+    Non-negative least squares (fast, compiled) with an active set on the upper
+    bounds: variables above their bound are fixed at it and variables at their
+    bound that want to decrease are released, until the KKT conditions hold;
+    scipy's BVLS solves the rare cases that do not settle.
+    """
+    n = A.shape[1]
+    at_upper = np.zeros(n, dtype=bool)
+    x = np.zeros(n)
+    for _ in range(max_rounds):
+        free = ~at_upper
+        x = np.where(at_upper, upper, 0.0)
+        rhs = b - A[:, at_upper] @ upper[at_upper]
+        try:
+            x[free] = nnls(A[:, free], rhs, maxiter=50 * n)[0] if free.any() else x[free]
+        except RuntimeError:  # no convergence: let BVLS do it
+            break
+        gradient = A.T @ (A @ x - b)
+        too_big = free & (x > upper)
+        release = at_upper & (gradient > 0)
+        if not too_big.any() and not release.any():
+            return x
+        at_upper = (at_upper | too_big) & ~release
+    return lsq_linear(A, b, bounds=(np.zeros(n), upper), method="bvls").x
