@@ -64,6 +64,19 @@ class LocomotionEnvironment(Environment):
         self._targets: np.ndarray | None = None
         self._rng = np.random.default_rng(seed)
 
+    # ---- pickling: the MuJoCo objects are rebuilt, not pickled ----------------------------
+    def __getstate__(self) -> dict:
+        state = self.__dict__.copy()
+        state["_initialised"] = self._sim is not None
+        state["robot"] = state["_sim"] = state["_targets"] = None
+        return state
+
+    def __setstate__(self, state: dict) -> None:
+        initialised = state.pop("_initialised", False)
+        self.__dict__.update(state)
+        if initialised:  # a fresh simulator: call reset() before stepping
+            self.init()
+
     # ---- bolero_core.Environment -------------------------------------------------------
     def init(self) -> None:
         """Load the model (once per process) and allocate the simulator."""

@@ -181,3 +181,18 @@ def test_config_runner_builds_the_environment_from_listing_2(tmp_path):
     assert isinstance(env, le.LocomotionEnvironment)
     env.init()
     assert env.robot.robot_path == robot.resolve()  # found next to the config file
+
+
+def test_environment_pickles_after_init():
+    import pickle
+
+    env = le.LocomotionEnvironment(MaxTime=500, EvaluationCountdown=100)
+    env.init()
+    env.reset()
+    clone = pickle.loads(pickle.dumps(env))
+    clone.reset()
+    while not clone.is_evaluation_done():
+        clone.set_inputs(np.zeros(16))
+        clone.step_action()
+    assert clone.get_feedback()[0] == -le.evaluate(lambda t, o: np.zeros(16),
+                                                   {"MaxTime": 500, "EvaluationCountdown": 100})[0]
