@@ -75,3 +75,7 @@ class ContextualEnvironment(Environment):
     @abstractmethod
     def get_num_context_dims(self) -> int:
         """Number of context dimensions."""
+
+    def get_maximum_feedback(self, context: np.ndarray | None = None) -> float:
+        """Highest reward reachable in ``context`` (default: the current one; ``inf`` if unknown)."""
+        return float("inf")

@@ -40,14 +40,14 @@ class SkOptOptimizer(Optimizer):
         Random evaluations before the surrogate is used.
     acq_func : str, optional (default: 'LCB')
         Acquisition function: 'LCB', 'EI', 'PI' or 'gp_hedge'.
-    acq_optimizer : str, optional (default: 'lbfgs')
-        'sampling' or 'lbfgs'.
+    acq_optimizer : str, optional (default: 'auto')
+        'sampling', 'lbfgs' or 'auto' (lbfgs for a GP, sampling for the tree models).
     random_state : int or numpy.random.Generator, optional
         Seed; a Generator is turned into an integer seed for skopt.
     """
 
     def __init__(self, dimensions=None, base_estimator="GP", maximize: bool = True,
-                 n_random_starts: int = 10, acq_func: str = "LCB", acq_optimizer: str = "lbfgs",
+                 n_random_starts: int = 10, acq_func: str = "LCB", acq_optimizer: str = "auto",
                  random_state=None) -> None:
         self.dimensions = dimensions
         self.base_estimator = base_estimator
