@@ -192,3 +192,32 @@ def test_bolero_run_reports_config_errors_in_one_line(tmp_path, capsys):
     assert "learning.yml:4: Controller: unknown key 'n_episode'" in err
     assert "Traceback" not in err
     assert not (tmp_path / "o").exists()
+
+
+@pytest.mark.slow
+def test_paper_listing_2_shape_runs(tmp_path):
+    """SABRE on the locomotion environment, configured like the paper's Listing 2."""
+    pytest.importorskip("sabre.behavior_search")
+    pytest.importorskip("locomotion_env.environment")
+    from bolero_data import graphs_dir
+
+    (tmp_path / "Sabre.yml").write_text(
+        f"population_size: 4\nmax_evaluations: 8\ninitial_graph: {graphs_dir() / 'easy4_cpg.yml'}\n")
+    config = write(tmp_path, """\
+        BehaviorSearch:
+          type: sabre_behaivor_search
+          ConfigFile: Sabre.yml
+        Environment:
+          type: locomotion_environment
+          EvaluationCountdown: 1000
+          MaxTime: 2000
+        Controller:
+          GenerateFitnessLog: true
+          LogResults: true
+          MaxEvaluations: 8
+        """)
+    out = tmp_path / "out"
+    with pytest.raises(SystemExit) as exit_info:
+        main(["run", str(config), "--out", str(out), "--quiet"])
+    assert exit_info.value.code in (0, None)
+    assert (out / "feedbacks.csv").read_text().count("\n") == 9
