@@ -39,3 +39,5 @@ def _root(
 # Command groups: importing them registers their commands on ``app``.
 from . import env, evolve, graph, plot, run  # noqa: E402, F401, I001
 from . import graph_cpg, plot_cpg  # noqa: E402, F401
+from . import plot_run  # noqa: E402, F401
+from . import graph_export  # noqa: E402, F401

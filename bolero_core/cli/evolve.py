@@ -1,5 +1,134 @@
-"""``bolero evolve`` and ``bolero report``: locomotion evolution and its results."""
+"""``bolero evolve`` and ``bolero report``: locomotion evolution and its results.
+
+The work is done by :mod:`bolero_core.evolution`; these commands parse options, show
+progress on stderr and print the results folder on stdout (``docs/evolve.md``).
+"""
 
 from __future__ import annotations
 
-from .app import app  # noqa: F401
+import os
+import sys
+from pathlib import Path
+
+import typer
+
+from .app import app, console
+
+__all__ = ["evolve_cmd", "report_cmd"]
+
+
+def _check_resume_options(resume: Path | None, config: Path | None, seed: int | None,
+                          out: Path | None) -> None:
+    if resume is None:
+        return
+    for name, value in (("--config", config), ("--seed", seed), ("--out", out)):
+        if value is not None:
+            raise typer.BadParameter(f"{name} cannot change a run that is resumed; --resume "
+                                     "continues the run in its own folder with its own config")
+
+
+def _final_message(run, summary: dict) -> str:
+    from ..evolution.progress import format_duration
+
+    best = summary.get("best_metrics", {})
+    speed = best.get("mean_speed")
+    walk = "-" if speed is None else f"{speed:.3f} m/s"
+    collided = " (collided)" if best.get("collided") else ", no collision"
+    fitness = summary.get("best_fitness")
+    fitness_text = "-" if fitness is None else f"{fitness:.6g}"
+    return (f"{run.stop_reason}: best fitness {fitness_text}, forward speed {walk}{collided}; "
+            f"{summary.get('evaluations', 0)} evaluations in "
+            f"{format_duration(summary.get('wall_time_s'))}. Results: {run.layout.root} "
+            f"(plots and video: bolero report {run.layout.root})")
+
+
+@app.command("evolve")
+def evolve_cmd(
+    config: Path = typer.Option(None, "--config", "-c",
+                                help="Evolve configuration (Listing 2 shape); default: the "
+                                     "embedded EASY4 CPG setup (docs/evolve.md)."),
+    workers: int = typer.Option(None, "--workers", "-j", min=1,
+                                help="Local worker processes [default: all cores]."),
+    dask: str = typer.Option(None, "--dask", help="Evaluate on Dask: local:N or tcp://HOST:PORT."),
+    max_evaluations: int = typer.Option(None, "--max-evaluations", "-n", min=1,
+                                        help="Evaluation budget (overrides the config)."),
+    max_generations: int = typer.Option(None, "--max-generations", min=1,
+                                        help="Stop after this many generations in all."),
+    time_limit: float = typer.Option(None, "--time-limit", "-t", min=0.01,
+                                     help="Wall-time limit of this session in minutes "
+                                          "(overrides the config)."),
+    seed: int = typer.Option(None, "--seed", "-s", min=0, help="Run seed (overrides the config)."),
+    out: Path = typer.Option(None, "--out", "-o",
+                             help="Results folder [default: runs/evolve-<timestamp>]."),
+    resume: Path = typer.Option(None, "--resume", help="Continue the run in this results folder."),
+    quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress display."),
+) -> None:
+    """Evolve a walking controller (SABRE on the EASY4 CPG) and write a results folder.
+
+    Ctrl-C stops after the current generation's checkpoint (a second Ctrl-C aborts);
+    --resume DIR continues exactly where the run stopped.
+    """
+    from ..evolution.evolve import EvolutionRun, StopFlag, default_run_folder, sigint_stops
+    from ..evolution.evolve_config import load_evolve_config
+    from ..evolution.progress import LineProgress, LiveProgress
+
+    _check_resume_options(resume, config, seed, out)
+    if resume is not None:
+        run = EvolutionRun.resume(resume, max_evaluations=max_evaluations,
+                                  max_generations=max_generations, time_limit=time_limit,
+                                  workers=workers, dask=dask)
+        title = f"bolero evolve: resuming {resume} at generation {run.sabre.generation}"
+    else:
+        cfg = load_evolve_config(config).with_overrides(
+            max_evaluations=max_evaluations, max_generations=max_generations, seed=seed,
+            time_limit=time_limit)
+        folder = out if out is not None else default_run_folder()
+        run = EvolutionRun.create(cfg, folder, workers=workers, dask=dask)
+        title = f"bolero evolve -> {folder}"
+    if quiet:
+        display = None
+    elif console.is_terminal:
+        display = LiveProgress(console, title)
+    else:
+        console.print(title, highlight=False, soft_wrap=True)
+        display = LineProgress(console)
+    flag = StopFlag()
+
+    def on_ctrl_c() -> None:
+        if display is not None:
+            display.set_note("[yellow]Ctrl-C: stopping after this generation's checkpoint "
+                             "(Ctrl-C again aborts)[/yellow]")
+
+    with sigint_stops(flag, on_ctrl_c):
+        if display is None:
+            summary = run.run(stop=flag)
+        else:
+            with display:
+                summary = run.run(progress=display, stop=flag)
+    if not quiet:
+        console.print(_final_message(run, summary), highlight=False, soft_wrap=True)
+        if flag:
+            console.print(f"continue with: bolero evolve --resume {run.layout.root}",
+                          highlight=False, soft_wrap=True)
+    typer.echo(str(run.layout.root))
+
+
+@app.command("report")
+def report_cmd(
+    run: Path = typer.Argument(..., help="Results folder of bolero evolve."),
+    seconds: float = typer.Option(4.0, "--seconds", min=0.5, help="Simulated seconds of video."),
+    width: int = typer.Option(320, help="Video width (pixels)."),
+    height: int = typer.Option(240, help="Video height (pixels)."),
+) -> None:
+    """Write RUN/report/: all plots, a short video of the best graph and an index.html."""
+    if "mujoco" not in sys.modules:
+        os.environ.setdefault("MUJOCO_GL", "egl")
+    from ..evolution.report import write_report
+
+    files = write_report(run, video_seconds=seconds, width=width, height=height)
+    for problem in files.problems:
+        console.print(f"[yellow]warning:[/yellow] {problem}", highlight=False, soft_wrap=True)
+    console.print(f"wrote {len(files.images)} plots"
+                  f"{' and a video' if files.video else ''} into {files.index.parent}",
+                  highlight=False, soft_wrap=True)
+    typer.echo(str(files.index))

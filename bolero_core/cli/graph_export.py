@@ -1,0 +1,29 @@
+"""``bolero graph export --c-bagel GRAPH -o OUT.yml``: a graph file for DFKI's c_bagel."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import typer
+
+from .app import console
+from .graph import graph_app
+
+__all__ = ["export_cmd"]
+
+
+@graph_app.command("export")
+def export_cmd(
+    source: str = typer.Argument(..., help="Graph file (.yml), or a results folder (its best graph)."),
+    output: Path = typer.Option(..., "--output", "-o", help="The YAML file to write."),
+    c_bagel: bool = typer.Option(False, "--c-bagel",
+                                 help="Flatten and keep only c_bagel's node types and keys "
+                                      "(the only format so far; required)."),
+) -> None:
+    """Write a flattened graph with only c_bagel's node types and keys, every key written."""
+    if not c_bagel:
+        raise typer.BadParameter("choose the format: --c-bagel")
+    from ..evolution.export import export_c_bagel
+
+    path = export_c_bagel(source, output)
+    console.print(f"wrote {path}", highlight=False, soft_wrap=True)

@@ -1,0 +1,180 @@
+"""The results folder of ``bolero evolve``: file names, and finding things in it.
+
+::
+
+    RUN/
+      config.yml            resolved configuration (Listing 2 shape, SABRE keys inline)
+      metadata.json         package versions, seed, machine, start and end time, status
+      checkpoints/          gen_NNNN.pkl, atomic, the last few kept
+      logbook.csv           one row per generation (DEAP logbook + wall time)
+      fitness_log.csv       one row per evaluation: generation, id, fitness, every metric
+      species.csv           one row per species and generation: size, best fitness
+      best/gen_NNNN.yml     best graph of each generation, and gen_NNNN_flat.yml (c_bagel)
+      best.yml              best graph overall, and best_flat.yml (c_bagel)
+      summary.json          best fitness, its metrics, evaluations, wall time
+      report/               written by ``bolero report RUN``
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from ..errors import BoleroError
+
+__all__ = ["RunLayout", "RunError", "is_run_folder", "resolve_graph", "read_csv", "read_json"]
+
+
+class RunError(BoleroError):
+    """A results folder is missing, incomplete or unreadable."""
+
+
+@dataclass(frozen=True)
+class RunLayout:
+    """Paths of one results folder.
+
+    Parameters
+    ----------
+    root : Path
+        The folder.
+    """
+
+    root: Path
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "root", Path(self.root))
+
+    @property
+    def config(self) -> Path:
+        return self.root / "config.yml"
+
+    @property
+    def metadata(self) -> Path:
+        return self.root / "metadata.json"
+
+    @property
+    def checkpoints(self) -> Path:
+        return self.root / "checkpoints"
+
+    @property
+    def logbook(self) -> Path:
+        return self.root / "logbook.csv"
+
+    @property
+    def fitness_log(self) -> Path:
+        return self.root / "fitness_log.csv"
+
+    @property
+    def species(self) -> Path:
+        return self.root / "species.csv"
+
+    @property
+    def best_dir(self) -> Path:
+        return self.root / "best"
+
+    @property
+    def best(self) -> Path:
+        return self.root / "best.yml"
+
+    @property
+    def best_flat(self) -> Path:
+        return self.root / "best_flat.yml"
+
+    @property
+    def summary(self) -> Path:
+        return self.root / "summary.json"
+
+    @property
+    def report_dir(self) -> Path:
+        return self.root / "report"
+
+    def checkpoint(self, generation: int) -> Path:
+        """Checkpoint written after ``generation`` completed generations."""
+        return self.checkpoints / f"gen_{generation:04d}.pkl"
+
+    def generation_best(self, generation: int, flat: bool = False) -> Path:
+        """Best graph of a generation (0-based), or its c_bagel version."""
+        return self.best_dir / f"gen_{generation:04d}{'_flat' if flat else ''}.yml"
+
+    def latest_checkpoint(self) -> Path:
+        """The checkpoint with the most generations.
+
+        Raises
+        ------
+        RunError
+            If the folder has none.
+        """
+        found = sorted(self.checkpoints.glob("gen_*.pkl"))
+        if not found:
+            raise RunError(f"{self.root}: no checkpoint in {self.checkpoints} to resume from")
+        return found[-1]
+
+
+def is_run_folder(path: str | Path) -> bool:
+    """True for a folder that holds a ``config.yml`` and a ``metadata.json`` of a run."""
+    p = Path(path)
+    return p.is_dir() and (p / "config.yml").is_file() and (p / "metadata.json").is_file()
+
+
+def resolve_graph(source: str | Path) -> Path:
+    """A graph file: ``source`` itself, a run folder's ``best.yml``, or a shipped graph.
+
+    Raises
+    ------
+    RunError
+        For a run folder without a best graph yet, or a name that is nothing of these.
+    """
+    path = Path(source)
+    if path.is_dir():
+        layout = RunLayout(path)
+        if layout.best.is_file():
+            return layout.best
+        if is_run_folder(path):
+            raise RunError(f"{path}: the run has no best graph yet (best.yml is written after "
+                           "the first generation)")
+        raise RunError(f"{path}: a folder, but not a results folder of bolero evolve "
+                       "(no config.yml and metadata.json)")
+    if path.is_file():
+        return path
+    from bolero_data import graphs_dir
+
+    shipped = graphs_dir() / path
+    if shipped.is_file():
+        return shipped
+    from ..errors import close_matches
+
+    names = sorted(p.name for p in graphs_dir().glob("*.yml"))
+    raise RunError(f"{source}: no such graph file or results folder{close_matches(path.name, names)}")
+
+
+def read_csv(path: Path) -> list[dict[str, str]]:
+    """Rows of a CSV file as dicts (strings).
+
+    Raises
+    ------
+    RunError
+        If the file does not exist.
+    """
+    if not path.is_file():
+        raise RunError(f"{path}: no such file (is the run folder complete?)")
+    with path.open(newline="", encoding="utf-8") as f:
+        return list(csv.DictReader(f))
+
+
+def read_json(path: Path) -> Any:
+    """A JSON file's content.
+
+    Raises
+    ------
+    RunError
+        If it does not exist or is not valid JSON.
+    """
+    try:
+        return json.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise RunError(f"{path}: no such file (is the run folder complete?)") from None
+    except json.JSONDecodeError as exc:
+        raise RunError(f"{path}: invalid JSON ({exc})") from None
