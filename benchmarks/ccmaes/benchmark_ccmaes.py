@@ -87,7 +87,7 @@ def per_generation(returns: np.ndarray) -> np.ndarray:
 
 
 def plot(objective_name: str, curves: dict[str, np.ndarray], filename: Path) -> None:
-    """Mean +- std over seeds of -log10(-average return), as in BOLeRo's plots."""
+    """Mean +- std over seeds of -log10(-average return), as in BOLeRo's plots, and each seed."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -99,11 +99,13 @@ def plot(objective_name: str, curves: dict[str, np.ndarray], filename: Path) -> 
         m_log = -np.log10(-mean)
         l_log = -np.log10(-(mean - std))
         x = np.arange(1, len(mean) + 1)
-        ax.plot(x, m_log, label=f"{algorithm} ({len(generations)} seeds)")
+        line, = ax.plot(x, m_log, lw=2, label=f"{algorithm} (mean of {len(generations)} seeds)")
         # symmetric band in log space, as BOLeRo draws it
-        ax.fill_between(x, l_log, 2 * m_log - l_log, alpha=0.3)
-    low = int(np.floor(min(-np.log10(-g.mean(axis=0)).min() for g in curves.values())))
-    high = int(np.ceil(max(-np.log10(-g.mean(axis=0)).max() for g in curves.values())))
+        ax.fill_between(x, l_log, 2 * m_log - l_log, alpha=0.25, color=line.get_color())
+        for seed_curve in generations:  # each seed, thin
+            ax.plot(x, -np.log10(-seed_curve), lw=0.4, alpha=0.5, color=line.get_color())
+    m_logs = np.concatenate([-np.log10(-g).ravel() for g in curves.values()])
+    low, high = int(np.floor(m_logs.min())), int(np.ceil(m_logs.max()))
     ticks = range(low, high + 1)
     ax.set_yticks(list(ticks), [f"$-10^{{{-t}}}$" for t in ticks])
     ax.set_xlabel("Generation (50 episodes)")
@@ -117,6 +119,15 @@ def plot(objective_name: str, curves: dict[str, np.ndarray], filename: Path) -> 
     plt.close(fig)
 
 
+def replot(out: Path) -> None:
+    """Redraw the plots from the ``returns.npz`` of an earlier run in ``out``."""
+    arrays = np.load(out / "returns.npz")
+    for name in N_GENERATIONS:
+        if f"{name}/{ALGORITHMS[0]}" in arrays:
+            curves = {a: per_generation(arrays[f"{name}/{a}"]) for a in ALGORITHMS}
+            plot(name, curves, out / f"{name}_plot.png")
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--out", type=Path, default=Path("results/ccmaes"),
@@ -128,8 +139,13 @@ def main(argv: list[str] | None = None) -> int:
                         choices=list(N_GENERATIONS))
     parser.add_argument("--generation-fraction", type=float, default=1.0,
                         help="run only this fraction of the generations (a quick look)")
+    parser.add_argument("--replot", action="store_true",
+                        help="only redraw the plots from the returns.npz in --out")
     args = parser.parse_args(argv)
     args.out.mkdir(parents=True, exist_ok=True)
+    if args.replot:
+        replot(args.out)
+        return 0
 
     tasks = [(name, algorithm, seed, max(1, int(N_GENERATIONS[name] * args.generation_fraction)))
              for name in args.objectives for algorithm in ALGORITHMS for seed in range(args.seeds)]
