@@ -47,6 +47,7 @@ class Row:
     name: str
     cores: int
     seconds: float = float("inf")
+    cpu: float = float("inf")
     fitness: tuple[float, ...] = ()
 
     def rate(self, n: int) -> float:
@@ -79,6 +80,22 @@ def raw_physics_seconds(task, repeats: int) -> float:
         rollout.rollout(model, data, state, controls)
         best = min(best, time.perf_counter() - start)
     return best
+
+
+def our_cpu_seconds() -> float:
+    """CPU time of this process and all its descendants (workers, Dask scheduler and nannies).
+
+    Unlike wall time it hardly depends on what else the shared machine runs.
+    """
+    me = psutil.Process()
+    total = 0.0
+    for proc in [me, *me.children(recursive=True)]:
+        try:
+            times = proc.cpu_times()
+            total += times.user + times.system
+        except psutil.NoSuchProcess:
+            pass
+    return total
 
 
 def tree_rss(pids: list[int]) -> float:
@@ -157,22 +174,25 @@ def main() -> None:
         for repeat in range(args.repeats):
             order = backends if repeat % 2 == 0 else backends[::-1]
             for row, evaluator in order:
-                start = time.perf_counter()
+                cpu, start = our_cpu_seconds(), time.perf_counter()
                 results = evaluator.map(candidates, seeds)
                 row.seconds = min(row.seconds, time.perf_counter() - start)
+                row.cpu = min(row.cpu, our_cpu_seconds() - cpu)
                 row.fitness = tuple(r.fitness for r in results)
         reference = backends[0][0].fitness
 
         table = Table(title=f"Evaluations of the default controller (30 s episodes), best of "
                             f"{args.repeats} runs of {n}")
-        for column in ("back-end", "cores", "evals/s", "vs in process", "same results"):
+        for column in ("back-end", "cores", "evals/s", "vs in process", "CPU s/eval",
+                       "same results"):
             table.add_column(column, justify="left" if column == "back-end" else "right")
         base = backends[0][0].rate(n)
         table.add_row("raw physics (mujoco.rollout, no controller)", "1", f"{1 / raw:.2f}",
-                      f"{(1 / raw) / base:.2f}", "-")
+                      f"{(1 / raw) / base:.2f}", f"{raw:.3f}", "-")
         for row, _ in backends:
             table.add_row(row.name, str(row.cores), f"{row.rate(n):.3f}",
-                          f"{row.rate(n) / base:.2f}", "yes" if row.fitness == reference else "NO")
+                          f"{row.rate(n) / base:.2f}", f"{row.cpu / n:.3f}",
+                          "yes" if row.fitness == reference else "NO")
         console.print(table)
 
         rate = {row.name: row.rate(n) for row, _ in backends}
@@ -195,7 +215,13 @@ def main() -> None:
                         f">= {TARGET_EFFICIENCY}")
         summary.add_row("Dask slower than the 2-worker pool by", f"{slowdown * 100:+.2f} %",
                         f"<= {TARGET_DASK_SLOWDOWN * 100:.0f} %")
-        summary.add_row("Dask extra worker time per evaluation", f"{extra_ms:+.1f} ms", "")
+        summary.add_row("Dask extra worker time per evaluation (wall)", f"{extra_ms:+.1f} ms", "")
+        cpu = {row.name: row.cpu / n for row, _ in backends}
+        summary.add_row("Dask extra CPU per evaluation (all processes)",
+                        f"{(cpu['Dask LocalCluster, 2 workers'] - cpu['local pool, 2 workers']) * 1e3:+.1f} ms",
+                        "")
+        summary.add_row("pool extra CPU per evaluation vs in process",
+                        f"{(cpu['local pool, 2 workers'] - cpu['in process']) * 1e3:+.1f} ms", "")
         summary.add_row("empty evaluation, 2-worker pool", f"{empty_pool:.2f} ms", "")
         summary.add_row("empty evaluation, 2-worker Dask", f"{empty_dask:.2f} ms", "")
         summary.add_row("start-up: pools of 1 and 2 workers ready", f"{pool_start:.2f} s", "")
