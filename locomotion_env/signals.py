@@ -44,6 +44,10 @@ class SensorLayout:
         Foot centre positions (only when ``FootPosZ`` is set).
     ground : int
         Number of contacts of any robot geom with the world body.
+    off_axis_idx : array of int, shape (n_act, 2), or None
+        When every motor axis is a coordinate axis of its sensor site: the addresses of
+        the two other torque components (the load is their norm), a cheaper equivalent
+        of ``off_axis``.
     """
 
     nsensordata: int
@@ -58,6 +62,7 @@ class SensorLayout:
     foot_vel: np.ndarray
     foot_pos: np.ndarray | None
     ground: int
+    off_axis_idx: np.ndarray | None = None
 
     @classmethod
     def from_model(cls, model: mujoco.MjModel, actuators, joints, body: str, feet,
@@ -84,6 +89,7 @@ class SensorLayout:
                     if with_foot_pos else None)
         layout = cls(
             nsensordata=int(model.nsensordata), torque=torque, reaction=reaction, off_axis=off_axis,
+            off_axis_idx=_aligned_components(reaction, off_axis),
             pos=adr(f"{body}_pos", S.mjSENS_FRAMEPOS, 3), quat=adr(f"{body}_quat", S.mjSENS_FRAMEQUAT, 4),
             linvel=adr(f"{body}_linvel", S.mjSENS_FRAMELINVEL, 3), gyro=adr(f"{body}_gyro", S.mjSENS_GYRO, 3),
             foot_contact=foot_contact, foot_vel=foot_vel, foot_pos=foot_pos,
@@ -93,6 +99,17 @@ class SensorLayout:
             if isinstance(value, np.ndarray):
                 value.setflags(write=False)
         return layout
+
+
+def _aligned_components(reaction: np.ndarray, off_axis: np.ndarray) -> np.ndarray | None:
+    """Addresses of the two off-axis components if each projection drops one axis exactly."""
+    idx = []
+    for adr, p in zip(reaction, off_axis, strict=True):
+        diag = np.diag(p)
+        if not (np.array_equal(p, np.diag(diag)) and sorted(diag.tolist()) == [0.0, 1.0, 1.0]):
+            return None
+        idx.append(adr[diag == 1.0])
+    return np.array(idx, dtype=np.intp)
 
 
 def _off_axis_projection(model: mujoco.MjModel, joint: str) -> np.ndarray:
@@ -202,10 +219,15 @@ def derive_signals(sensordata: np.ndarray, joint_speed: np.ndarray, layout: Sens
     """
     sd = np.asarray(sensordata, dtype=float)
     torque = np.ascontiguousarray(np.abs(sd[:, layout.torque]))
-    r = [sd[:, layout.reaction[:, i]] for i in range(3)]  # 3 x (n, n_act)
-    p = layout.off_axis
-    off = [p[:, a, 0] * r[0] + p[:, a, 1] * r[1] + p[:, a, 2] * r[2] for a in range(3)]
-    load = np.ascontiguousarray(np.sqrt(off[0] * off[0] + off[1] * off[1] + off[2] * off[2]))
+    if layout.off_axis_idx is not None:  # motor axes along site axes: drop that component
+        b = sd[:, layout.off_axis_idx[:, 0]]
+        c = sd[:, layout.off_axis_idx[:, 1]]
+        load = np.ascontiguousarray(np.sqrt(b * b + c * c))
+    else:
+        r = [sd[:, layout.reaction[:, i]] for i in range(3)]  # 3 x (n, n_act)
+        p = layout.off_axis
+        off = [p[:, a, 0] * r[0] + p[:, a, 1] * r[1] + p[:, a, 2] * r[2] for a in range(3)]
+        load = np.ascontiguousarray(np.sqrt(off[0] * off[0] + off[1] * off[1] + off[2] * off[2]))
     roll, pitch, yaw = quat_to_rpy(sd[:, layout.quat])
     pos = sd[:, layout.pos]
     n_contacts = np.ascontiguousarray(sd[:, layout.foot_contact])

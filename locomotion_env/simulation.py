@@ -158,9 +158,15 @@ class _Recorder:
         """Scan and store a chunk; return True when the episode has ended."""
         robot = self.robot
         keep, event, reason = scan_chunk(states[:, 0], sensordata, self.steps, robot, limit)
-        self._pending_sens.append(sensordata[:keep].copy())
-        self._pending_speed.append(states[:keep, robot.state_qvel_slice][:, robot.dof_adr])
-        self._pending_rows += keep
+        speed = states[:keep, robot.state_qvel_slice][:, robot.dof_adr]
+        if not self._pending_sens and keep >= _BLOCK:
+            # a whole block at once (the rollout path): no buffering, no copy
+            self.parts.append(derive_signals(sensordata[:keep], speed, robot.layout,
+                                             robot.config.foot_pos_z))
+        else:
+            self._pending_sens.append(sensordata[:keep].copy())
+            self._pending_speed.append(speed)
+            self._pending_rows += keep
         if self.states is not None:
             self.states.append(states[:keep].copy())
         first = self.steps
@@ -380,6 +386,7 @@ class RolloutRunner:
         self._rollout = mj_rollout.Rollout(nthread=self.nthread)
         self._data = [mujoco.MjData(robot.model) for _ in range(max(1, self.nthread))]
         self._executor: ThreadPoolExecutor | None = None
+        self._out: tuple[np.ndarray, np.ndarray] | None = None
 
     def close(self) -> None:
         """Stop the thread pools."""
@@ -389,7 +396,18 @@ class RolloutRunner:
             self._executor = None
 
     def _simulate(self, states: np.ndarray, controls: np.ndarray):
-        return self._rollout.rollout(self.robot.model, self._data, states, controls)
+        n, steps = controls.shape[:2]
+        m = self.robot.model
+        out = self._out
+        if out is None or out[0].shape[0] < n or out[0].shape[1] < steps:
+            out = (np.empty((n, steps, self.robot.n_state)), np.empty((n, steps, m.nsensordata)))
+            self._out = out
+        state, sens = out[0][:n, :steps], out[1][:n, :steps]
+        if state.shape[1] != out[0].shape[1]:  # a shorter last chunk: fresh contiguous outputs
+            state, sens = np.empty(state.shape), np.empty(sens.shape)
+        self._rollout.rollout([m] * n, self._data, np.ascontiguousarray(states), controls,
+                              nstep=steps, state=state, sensordata=sens, skip_checks=True)
+        return state, sens
 
     def _gather(self, sources, idx: list[int], n: int):
         controls = np.zeros((len(idx), n, self.robot.n_act))
