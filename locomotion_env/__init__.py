@@ -24,9 +24,11 @@ from .fitness import (
 )
 from .gaits import sine_trot
 from .gym_env import ENV_ID, Easy4Env, register_gym
+from .mjlog import quiet_mujoco_log
 from .robot import RobotModel, load_robot
 
 register_gym()
+quiet_mujoco_log()
 
 __all__ = [
     "EnvConfig",
