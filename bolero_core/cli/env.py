@@ -24,12 +24,26 @@ def _load_controller(graph: str):
     import bagel
     from locomotion_env.report import find_graph_file
 
+    from ..evolution.layout import is_run_folder, resolve_graph
+
+    if is_run_folder(graph):  # a results folder of bolero evolve: its best graph
+        return bagel.load_graph(str(resolve_graph(graph)))
     return bagel.load_graph(str(find_graph_file(graph)))
+
+
+def _config_of(graph: str, config: Path | None) -> Path | None:
+    """A results folder's own environment (its config.yml) unless --config is given."""
+    from ..evolution.layout import RunLayout, is_run_folder
+
+    if config is None and is_run_folder(graph):
+        return RunLayout(Path(graph)).config
+    return config
 
 
 @app.command("eval")
 def eval_cmd(
-    graph: str = typer.Argument(..., help="Controller graph (.yml): a path or a shipped graph name."),
+    graph: str = typer.Argument(..., help="Controller graph (.yml): a path, a shipped graph name, "
+                                          "or a results folder of bolero evolve (its best)."),
     config: Path = typer.Option(None, "--config", "-c", help=_CONFIG_HELP),
     as_json: bool = typer.Option(False, "--json", help='Print {"fitness": ..., "metrics": {...}}.'),
     seed: int = typer.Option(None, "--seed", help="Seed of the start-pose noise (if configured)."),
@@ -38,7 +52,8 @@ def eval_cmd(
     import locomotion_env
     from locomotion_env.report import metrics_json, metrics_rows
 
-    fitness, metrics = locomotion_env.evaluate(_load_controller(graph), config, seed)
+    fitness, metrics = locomotion_env.evaluate(_load_controller(graph), _config_of(graph, config),
+                                               seed)
     if as_json:
         typer.echo(metrics_json(fitness, metrics))
         return
@@ -57,7 +72,8 @@ def eval_cmd(
 
 @app.command("replay")
 def replay_cmd(
-    graph: str = typer.Argument(..., help="Controller graph (.yml): a path or a shipped graph name."),
+    graph: str = typer.Argument(..., help="Controller graph (.yml): a path, a shipped graph name, "
+                                          "or a results folder of bolero evolve (its best)."),
     video: Path = typer.Option(None, "--video", help="Write an MP4 video (offscreen rendering)."),
     viewer: bool = typer.Option(False, "--viewer", help="Play in MuJoCo's viewer (needs a display)."),
     seconds: float = typer.Option(None, "--seconds", "-s", min=0.01,
@@ -77,7 +93,7 @@ def replay_cmd(
     from locomotion_env.evaluation import as_config, run_episode
     from locomotion_env.render import view_states, write_video
 
-    cfg = as_config(config)
+    cfg = as_config(_config_of(graph, config))
     if seconds is not None and seconds * 1000.0 < cfg.max_time_ms:
         ms = max(cfg.timestep_ms, round(seconds * 1000.0 / cfg.control_period_ms) * cfg.control_period_ms)
         cfg = cfg.replace(MaxTime=ms, EvaluationCountdown=min(cfg.countdown_ms, ms - cfg.control_period_ms)

@@ -54,9 +54,9 @@ def evolve_cmd(
                                         help="Evaluation budget (overrides the config)."),
     max_generations: int = typer.Option(None, "--max-generations", min=1,
                                         help="Stop after this many generations in all."),
-    time_limit: float = typer.Option(None, "--time-limit", "-t", min=0.01,
-                                     help="Wall-time limit of this session in minutes "
-                                          "(overrides the config)."),
+    time_limit: float = typer.Option(None, "--time-limit", "-t", min=0.0,
+                                     help="Wall-time limit of this session in minutes, 0 for "
+                                          "none (overrides the config)."),
     seed: int = typer.Option(None, "--seed", "-s", min=0, help="Run seed (overrides the config)."),
     out: Path = typer.Option(None, "--out", "-o",
                              help="Results folder [default: runs/evolve-<timestamp>]."),

@@ -78,7 +78,10 @@ class EvolveConfig:
     def with_overrides(self, *, max_evaluations: int | None = None,
                        max_generations: int | None = None, seed: int | None = None,
                        time_limit: float | None = None) -> EvolveConfig:
-        """A copy with the command line's budget, seed and time limit applied."""
+        """A copy with the command line's budget, seed and time limit applied.
+
+        ``None`` keeps a value; ``time_limit=0`` removes the time limit.
+        """
         from sabre import config_from_dict, config_to_dict
 
         data = config_to_dict(self.sabre)
@@ -89,8 +92,11 @@ class EvolveConfig:
         if seed is not None:
             data["seed"] = seed
         cfg = config_from_dict(data)
-        return replace(self, sabre=cfg,
-                       time_limit=self.time_limit if time_limit is None else _time_limit(time_limit))
+        if time_limit is None:
+            limit = self.time_limit
+        else:
+            limit = None if time_limit == 0 else _time_limit(time_limit)
+        return replace(self, sabre=cfg, time_limit=limit)
 
     def to_dict(self) -> dict[str, Any]:
         """The resolved configuration (what ``RUN/config.yml`` holds)."""
