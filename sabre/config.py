@@ -65,14 +65,14 @@ class OperatorRates:
     """
 
     perturb: float = _rate(0.9, "self-adaptive Gaussian perturbation of the parameters")
-    add_edge: float = _rate(0.05, "add an edge between two unconnected ports")
-    remove_edge: float = _rate(0.02, "remove an edge")
-    add_node: float = _rate(0.03, "split an edge with a new node (type from structure.node_types)")
+    add_edge: float = _rate(0.01, "add an edge between two unconnected ports")
+    remove_edge: float = _rate(0.01, "remove an edge")
+    add_node: float = _rate(0.01, "split an edge with a new node (type from structure.node_types)")
     remove_node: float = _rate(0.01, "remove a hidden atomic node without declared parameters")
-    change_node_type: float = _rate(0.02, "change a hidden atomic node's type (same arity)")
-    change_merge_type: float = _rate(0.02, "change an input port's merge type")
+    change_node_type: float = _rate(0.01, "change a hidden atomic node's type (same arity)")
+    change_merge_type: float = _rate(0.01, "change an input port's merge type")
     add_kernel: float = _rate(0.05, "add a Gaussian kernel to a joint pattern")
-    remove_kernel: float = _rate(0.02, "remove a Gaussian kernel from a joint pattern")
+    remove_kernel: float = _rate(0.03, "remove a Gaussian kernel from a joint pattern")
     crossover: float = _rate(0.5, "offspring made by innovation-aligned crossover of two parents")
 
 
@@ -122,7 +122,7 @@ class StructureConfig:
     kernel_width: list[float] = _opt(
         [0.03, 0.15], "range a new kernel's left and right widths are drawn from", pair=True)
     min_kernels: int = _opt(1, "remove_kernel keeps at least this many kernels per joint", low=0)
-    max_kernels: int = _opt(8, "add_kernel adds up to this many kernels per joint", low=1)
+    max_kernels: int = _opt(6, "add_kernel adds up to this many kernels per joint", low=1)
 
 
 @dataclass

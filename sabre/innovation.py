@@ -39,6 +39,14 @@ class InnovationRegistry:
             self.next_id += 1
         return found
 
+    def fresh(self, kind: str) -> int:
+        """A new id that no other key has, for an event that is unique by nature.
+
+        Used for genes that two genomes never create identically (a kernel with
+        randomly drawn parameters), so they are never mistaken for the same gene.
+        """
+        return self.get((kind, self.next_id))
+
     def lookup(self, key: Hashable) -> int | None:
         """Id of ``key``, or ``None`` if it has never been registered."""
         return self._ids.get(key)

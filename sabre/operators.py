@@ -327,9 +327,26 @@ def mut_add_kernel(genome: Genome, rng: np.random.Generator, registry: Innovatio
     center = draw("center", 0.0, 1.0)
     width_left = draw("width_left", *sc.kernel_width)
     width_right = draw("width_right", *sc.kernel_width)
-    add_kernel(g, joint, amplitude, center, width_left, width_right)
+    name = add_kernel(g, joint, amplitude, center, width_left, width_right)
+    _rename_kernel(g, name, joint, registry)
     genome.sync(registry)
     return True
+
+
+def _rename_kernel(graph, name: str, joint: str, registry: InnovationRegistry) -> None:
+    """Give a new kernel a run-wide unique name ``{joint}_k{id}``.
+
+    The helper numbers kernels per graph, so two genomes adding a kernel to the
+    same joint would both call it ``{joint}_k3``; being different genes (their
+    parameters are drawn at random), they must not align in crossover.
+    """
+    used = {n.name for n in graph.nodes}
+    while (new := f"{joint}_k{registry.fresh('kernel')}") in used:
+        pass
+    graph.node_by_name(name).name = new
+    prefix = f"{name}."
+    graph.parameters = {(new + "." + k[len(prefix):] if k.startswith(prefix) else k): v
+                        for k, v in graph.parameters.items()}
 
 
 def mut_remove_kernel(genome: Genome, rng: np.random.Generator, registry: InnovationRegistry,

@@ -191,12 +191,14 @@ def remove_stagnant(species: list[Species], generation: int,
 
 
 def shared_scores(species: Sequence[Species]) -> np.ndarray:
-    """Fitness sharing: each species' mean rank score, shape (n_species,).
+    """Fitness sharing: each species' share of the offspring, shape (n_species,).
 
     Fitness values are replaced by rank scores in (0, 1] over the whole
     population (1 for the best), which is robust to the huge penalty values
     of failed evaluations; sharing divides each member's score by its species'
-    size, so the species total is the mean score of its members.
+    size, so the species total is the mean score of its members. As in
+    NEAT-python, these means are then rescaled to [0, 1] over the species (the
+    worst species gets only ``min_species_size``).
     """
     fitness = np.array([m.fitness.values[0] for sp in species for m in sp.members])
     n = len(fitness)
@@ -207,7 +209,10 @@ def shared_scores(species: Sequence[Species]) -> np.ndarray:
         size = len(sp.members)
         out.append(scores[start:start + size].sum() / size)
         start += size
-    return np.asarray(out, dtype=float)
+    out = np.asarray(out, dtype=float)
+    if len(out) > 1 and out.max() > out.min():  # as NEAT-python: the worst species gets ~0
+        out = (out - out.min()) / (out.max() - out.min())
+    return out
 
 
 def allocate_offspring(shares: np.ndarray, total: int, min_size: int) -> list[int]:
