@@ -1,0 +1,213 @@
+"""The three searches of the locomotion benchmark, each under one evaluation budget.
+
+- ``sabre``: SABRE from the default EASY4 graph (structure and parameters).
+- ``sabre_fixed``: SABRE with ``fixed_structure: true`` (parameters only).
+- ``cmaes``: CMA-ES on the default graph's declared parameters, each scaled to
+  [0, 1] by its declared bounds, started at the default values with step size
+  ``sigma`` (the same fraction of each range as SABRE's ``sigma_init``); its first
+  evaluation is the default graph, as SABRE's first individual is.
+
+Every method evaluates whole generations on one in-process
+:class:`~bolero_core.evolution.evolve_task.GraphLocomotionTask` (threaded
+``mujoco.rollout``), so wall time compares fairly. A :class:`Trace` records every
+evaluation in order with the wall time at the end of its batch.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+__all__ = ["METHODS", "WALK_SPEED", "Trace", "run_method", "walks", "save_trace", "sabre_config"]
+
+METHODS = ("sabre", "sabre_fixed", "cmaes")
+#: Mean forward speed (m/s) over the scored window that counts as walking.
+WALK_SPEED = 0.25
+
+
+def walks(metrics: dict[str, Any], speed: float = WALK_SPEED) -> bool:
+    """True for a collision-free, non-failed episode with mean forward speed >= ``speed``."""
+    return (not metrics.get("collided") and not metrics.get("failed")
+            and float(metrics.get("mean_speed", math.nan)) >= speed)
+
+
+@dataclass
+class Trace:
+    """What one run did, evaluation by evaluation.
+
+    Attributes
+    ----------
+    method : str
+    seed : int
+    fitness, speed, elapsed : list of float
+        Per evaluation: paper fitness, mean forward speed (m/s), wall time (s) at
+        the end of its batch.
+    best_fitness : float
+    best_metrics : dict
+    best_graph : bagel.Graph or None
+    evals_to_walk : int or None
+        Evaluations until the best-so-far individual first walks (:func:`walks`).
+    time_to_walk : float or None
+        Wall time (s) at the end of that batch.
+    """
+
+    method: str
+    seed: int
+    fitness: list[float] = field(default_factory=list)
+    speed: list[float] = field(default_factory=list)
+    elapsed: list[float] = field(default_factory=list)
+    best_fitness: float = math.inf
+    best_metrics: dict[str, Any] = field(default_factory=dict)
+    best_graph: Any = None
+    evals_to_walk: int | None = None
+    time_to_walk: float | None = None
+
+    def add(self, graphs: list[Any], results: list[Any], t0: float) -> None:
+        """Record a batch of evaluations (graphs and their EvaluationResults, in order)."""
+        now = time.perf_counter() - t0
+        for graph, res in zip(graphs, results, strict=True):
+            f = float(res.fitness)
+            self.fitness.append(f)
+            self.speed.append(float(res.metrics.get("mean_speed", math.nan)))
+            self.elapsed.append(now)
+            if f < self.best_fitness:
+                self.best_fitness = f
+                self.best_metrics = dict(res.metrics)
+                self.best_graph = graph.copy()
+            if self.evals_to_walk is None and walks(self.best_metrics):
+                self.evals_to_walk = len(self.fitness)
+                self.time_to_walk = now
+
+    def best_so_far(self) -> np.ndarray:
+        """Best fitness after each evaluation, shape (n_evals,)."""
+        return np.minimum.accumulate(np.asarray(self.fitness, dtype=float))
+
+
+def sabre_config(seed: int, budget: int, population: int, fixed: bool,
+                 sigma: float | None = None) -> dict[str, Any]:
+    """The shipped ``default_sabre.yml`` with the run's seed, budget, population and,
+    if given, initial step size ``sigma`` (fraction of each parameter's range)."""
+    import sabre
+
+    with open(sabre.default_config_path(), encoding="utf-8") as fh:
+        data = yaml.safe_load(fh)
+    data.update(seed=int(seed), max_evaluations=int(budget), population_size=int(population),
+                fixed_structure=bool(fixed), max_generations=None, target_fitness=None)
+    data["checkpoint"] = {"path": None, "every": 1}
+    if sigma is not None:
+        data["perturbation"] = {**data.get("perturbation", {}), "sigma_init": float(sigma)}
+    return data
+
+
+def _run_sabre(trace: Trace, graph: Any, task: Any, budget: int, population: int,
+               fixed: bool, sigma: float | None, t0: float) -> None:
+    from sabre import Sabre
+
+    cfg = sabre_config(trace.seed, budget, population, fixed, sigma)
+    search = Sabre(cfg, initial_graph=graph)
+    while search.stop() is None and len(trace.fitness) < budget:
+        todo = search.ask()[: budget - len(trace.fitness)]
+        seeds = search.pending_seeds()[: len(todo)]
+        graphs = [g.graph for g in todo]
+        results = task.evaluate_batch(graphs, seeds)
+        trace.add(graphs, results, t0)
+        if len(todo) < len(search.ask()):
+            break  # budget cut the generation short; SABRE cannot take a partial tell
+        search.tell(results)
+
+
+def _run_cmaes(trace: Trace, graph: Any, task: Any, budget: int, population: int,
+               sigma0: float, t0: float) -> None:
+    from bagel import ParameterView
+    from bolero_core.optimizer import CMAESOptimizer
+    from sabre import evaluation_seed
+
+    view = ParameterView(graph, declared_only=True)
+    lo, hi = view.lower, view.upper
+    if not (np.all(np.isfinite(lo)) and np.all(np.isfinite(hi))):
+        raise ValueError("CMA-ES needs finite declared bounds for every parameter")
+    span = hi - lo
+    x0 = (view.get() - lo) / span
+    opt = CMAESOptimizer(initial_params=x0, variance=sigma0 ** 2,
+                         bounds=np.tile([0.0, 1.0], (len(x0), 1)), maximize=False,
+                         n_samples_per_update=population,
+                         random_state=np.random.default_rng(trace.seed))
+    opt.init(len(x0))
+    # like SABRE (whose first individual is the initial graph), the first evaluation is
+    # the default graph itself: it counts against the budget but is not told to CMA-ES
+    results = task.evaluate_batch([graph], [evaluation_seed(trace.seed, 0, 0)])
+    trace.add([graph], results, t0)
+    generation = 1
+    while len(trace.fitness) < budget:
+        x = opt.get_next_parameter_batch()
+        x = x[: budget - len(trace.fitness)]
+        graphs = []
+        for row in x:
+            g = graph.copy()
+            ParameterView(g, declared_only=True).set(lo + np.clip(row, 0.0, 1.0) * span)
+            graphs.append(g)
+        seeds = [evaluation_seed(trace.seed, generation, i) for i in range(len(graphs))]
+        results = task.evaluate_batch(graphs, seeds)
+        trace.add(graphs, results, t0)
+        if len(x) < population:
+            break
+        opt.set_evaluation_feedback_batch(np.array([r.fitness for r in results]))
+        generation += 1
+
+
+def run_method(method: str, seed: int, graph: Any, task: Any, budget: int, population: int,
+               sigma: float | None = None) -> Trace:
+    """Run one search for ``budget`` evaluations and return its :class:`Trace`.
+
+    Parameters
+    ----------
+    method : {"sabre", "sabre_fixed", "cmaes"}
+    seed : int
+        Seeds the search and its evaluation seeds.
+    graph : bagel.Graph
+        Initial (default) graph; not modified.
+    task : GraphLocomotionTask
+        Scores batches of graphs with the paper's fitness.
+    budget : int
+        Evaluations.
+    population : int
+        Individuals per generation (SABRE) or samples per update (CMA-ES).
+    sigma : float, optional
+        Initial step size as a fraction of each parameter's range, for SABRE
+        (``perturbation.sigma_init``) and CMA-ES alike; default SABRE's shipped
+        ``sigma_init`` for both.
+    """
+    if method not in METHODS:
+        raise ValueError(f"unknown method {method!r}; use one of {', '.join(METHODS)}")
+    trace = Trace(method, int(seed))
+    t0 = time.perf_counter()
+    if sigma is None:
+        sigma = float(sabre_config(seed, budget, population, False)["perturbation"]["sigma_init"])
+    if method == "cmaes":
+        _run_cmaes(trace, graph, task, budget, population, sigma, t0)
+    else:
+        _run_sabre(trace, graph, task, budget, population, method == "sabre_fixed", sigma, t0)
+    return trace
+
+
+def save_trace(trace: Trace, folder: Path) -> Path:
+    """Write ``<method>-s<seed>.csv`` (one row per evaluation) and the best graph's YAML."""
+    import bagel
+
+    folder.mkdir(parents=True, exist_ok=True)
+    path = folder / f"{trace.method}-s{trace.seed}.csv"
+    best = trace.best_so_far()
+    with open(path, "w", encoding="utf-8") as fh:
+        fh.write("evaluation,elapsed_s,fitness,mean_speed,best_fitness\n")
+        for i, (f, v, t) in enumerate(zip(trace.fitness, trace.speed, trace.elapsed, strict=True)):
+            fh.write(f"{i + 1},{t:.3f},{f:.6g},{v:.6g},{best[i]:.6g}\n")
+    if trace.best_graph is not None:
+        bagel.save_graph(trace.best_graph, folder / f"{trace.method}-s{trace.seed}-best.yml")
+    return path
+

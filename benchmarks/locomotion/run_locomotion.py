@@ -1,0 +1,301 @@
+"""Locomotion benchmark: SABRE, fixed-structure SABRE and CMA-ES on the paper's fitness.
+
+Every method starts from the default EASY4 trot (``graphs/easy4_cpg.yml``) and gets
+the same number of evaluations per seed; all are scored by the paper's fitness
+(equations 1 to 3, 30 s episodes, first second unscored). Written to ``--out``:
+
+- ``table.md`` / ``table.csv``: per run and the median per method: evaluations and
+  wall time until the best-so-far individual first walks (>= 0.25 m/s mean forward
+  speed over the scored window, no collision), final best fitness and its terms,
+  mean speed, forward distance in 20 s; the ratio of each method's median best
+  fitness to CMA-ES's (the baseline of this run);
+- ``learning_curves.png``: best-so-far fitness against evaluations (median and the
+  range over seeds);
+- ``best_gait.png`` and ``best_sideview.png`` (the paper's Figure 6) of the overall best;
+- ``robustness.md`` / ``robustness.csv``: the overall best re-evaluated with ground
+  friction 0.7 and 0.9, a 10 % heavier torso and noisy start poses;
+- ``runs/``: one CSV per run (every evaluation) and each run's best graph.
+
+Full version (about 10 minutes per run on an idle 2-core machine)::
+
+    python benchmarks/locomotion/run_locomotion.py --seeds 3 --budget-evals 1200
+
+Runs are interleaved by seed (seed 0 of every method, then seed 1, ...) so that a
+change of machine load affects every method alike.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import math
+import os
+import platform
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from methods import METHODS, Trace, run_method, save_trace  # noqa: E402
+
+LABELS = {"sabre": "SABRE (structure + parameters)", "sabre_fixed": "SABRE, fixed structure",
+          "cmaes": "CMA-ES, fixed graph"}
+TERMS = ("f_s", "f_t1", "f_t2", "theta", "rho", "p_x")
+
+
+def _seeds(text: str) -> list[int]:
+    """``3`` means seeds 0, 1, 2; ``4,7`` means those seeds."""
+    if "," in text:
+        return [int(s) for s in text.split(",") if s.strip()]
+    n = int(text)
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"--seeds needs at least 1 seed, got {n}")
+    return list(range(n))
+
+
+def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--seeds", type=_seeds, default=[0, 1, 2], help="count, or comma list")
+    p.add_argument("--budget-evals", type=int, default=1200, help="evaluations per run")
+    p.add_argument("--population", type=int, default=20,
+                   help="SABRE population and CMA-ES samples per update")
+    p.add_argument("--sigma", type=float, default=None,
+                   help="initial step size, fraction of each parameter's range, for SABRE "
+                        "and CMA-ES (default: SABRE's sigma_init, 0.1)")
+    p.add_argument("--methods", default=",".join(METHODS), help="comma list of " + ", ".join(METHODS))
+    p.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="rollout threads")
+    p.add_argument("--graph", default=None, help="initial graph (default: shipped easy4_cpg.yml)")
+    p.add_argument("--max-time-ms", type=float, default=30000.0, help="episode length (ms)")
+    p.add_argument("--distance-seconds", type=float, default=20.0,
+                   help="simulated time of the distance column (s)")
+    p.add_argument("--noise-seeds", type=int, default=5, help="start poses in the robustness check")
+    p.add_argument("--no-robustness", action="store_true", help="skip the robustness check")
+    p.add_argument("--no-plots", action="store_true", help="skip the images")
+    p.add_argument("--out", type=Path, default=Path("results/locomotion"))
+    args = p.parse_args(argv)
+    args.methods = [m.strip() for m in args.methods.split(",") if m.strip()]
+    bad = [m for m in args.methods if m not in METHODS]
+    if bad:
+        p.error(f"unknown method {bad[0]!r}; use {', '.join(METHODS)}")
+    if args.budget_evals < 1 or args.population < 2:
+        p.error("--budget-evals must be >= 1 and --population >= 2")
+    return args
+
+
+def _fmt(x, digits: int = 3) -> str:
+    if x is None or (isinstance(x, float) and math.isnan(x)):
+        return "-"
+    if isinstance(x, int):
+        return str(x)
+    return f"{x:.{digits}g}" if abs(x) >= 1000 else f"{x:.{digits}f}"
+
+
+def run_rows(traces: list[Trace], dist20: dict) -> list[dict]:
+    rows = []
+    for t in traces:
+        m = t.best_metrics
+        rows.append({"method": t.method, "seed": t.seed, "evals": len(t.fitness),
+                     "wall_s": t.elapsed[-1] if t.elapsed else math.nan,
+                     "evals_to_walk": t.evals_to_walk, "time_to_walk_s": t.time_to_walk,
+                     "fitness": t.best_fitness,
+                     **{k: float(m.get(k, math.nan)) for k in TERMS},
+                     "mean_speed": float(m.get("mean_speed", math.nan)),
+                     "dist_20s": dist20.get((t.method, t.seed), math.nan),
+                     "collided": bool(m.get("collided"))})
+    return rows
+
+
+def median_rows(rows: list[dict], methods: list[str]) -> list[dict]:
+    out = []
+    for method in methods:
+        group = [r for r in rows if r["method"] == method]
+        if not group:
+            continue
+        med = {"method": method, "seed": "median"}
+        for key in ("evals", "wall_s", "fitness", *TERMS, "mean_speed", "dist_20s"):
+            med[key] = float(np.nanmedian([r[key] for r in group]))
+        for key in ("evals_to_walk", "time_to_walk_s"):
+            vals = [r[key] for r in group]
+            # a run that never walked counts as "later than any that did"
+            reached = [v for v in vals if v is not None]
+            med[key] = (float(np.median([v if v is not None else math.inf for v in vals]))
+                        if len(reached) * 2 > len(vals) else None)
+            med[key + "_reached"] = f"{len(reached)}/{len(vals)}"
+        med["collided"] = sum(r["collided"] for r in group)
+        out.append(med)
+    base = next((m["fitness"] for m in out if m["method"] == "cmaes"), None)
+    for m in out:
+        m["ratio_to_cmaes"] = m["fitness"] / base if base else math.nan
+    return out
+
+
+COLUMNS = ("method", "seed", "evals", "wall_s", "evals_to_walk", "time_to_walk_s", "fitness",
+           *TERMS, "mean_speed", "dist_20s", "collided")
+
+
+def write_table(rows: list[dict], medians: list[dict], out: Path, header: str) -> str:
+    with open(out / "table.csv", "w", newline="", encoding="utf-8") as fh:
+        w = csv.DictWriter(fh, fieldnames=[*COLUMNS, "ratio_to_cmaes"], extrasaction="ignore")
+        w.writeheader()
+        for r in rows + medians:
+            w.writerow({k: ("" if v is None else v) for k, v in r.items()})
+    names = {"evals_to_walk": "evals to 0.25 m/s", "time_to_walk_s": "time to 0.25 m/s (s)",
+             "fitness": "best fitness", "mean_speed": "speed (m/s)", "dist_20s": "p_x in 20 s (m)",
+             "wall_s": "wall (s)", "collided": "collided"}
+    cols = list(COLUMNS)
+    lines = [header, "", "| " + " | ".join(names.get(c, c) for c in cols) + " |",
+             "|" + "---|" * len(cols)]
+    for r in rows:
+        lines.append("| " + " | ".join(_fmt(r[c]) if c not in ("method", "seed", "collided")
+                                      else str(r[c]) for c in cols) + " |")
+    lines += ["", "Median over seeds (evals/time to 0.25 m/s: median with a run that never "
+              "walked counted as never; `reached` = runs that walked):", "",
+              "| method | best fitness | ratio to CMA-ES | f_s | f_t1 | f_t2 | speed (m/s) | "
+              "p_x in 20 s (m) | evals to 0.25 m/s (reached) | time to 0.25 m/s (s) |",
+              "|---|---|---|---|---|---|---|---|---|---|"]
+    for m in medians:
+        lines.append(f"| {LABELS[m['method']]} | {_fmt(m['fitness'])} | {_fmt(m['ratio_to_cmaes'])} | "
+                     f"{_fmt(m['f_s'])} | {_fmt(m['f_t1'])} | {_fmt(m['f_t2'])} | "
+                     f"{_fmt(m['mean_speed'])} | {_fmt(m['dist_20s'])} | "
+                     f"{_fmt(m['evals_to_walk'])} ({m['evals_to_walk_reached']}) | "
+                     f"{_fmt(m['time_to_walk_s'], 1)} |")
+    text = "\n".join(lines) + "\n"
+    (out / "table.md").write_text(text, encoding="utf-8")
+    return text
+
+
+def plot_curves(traces: list[Trace], methods: list[str], path: Path) -> None:
+    from bolero_core.evolution.figures import new_figure, save_figure
+
+    fig = new_figure(7.0, 4.2)
+    ax = fig.add_subplot()
+    for k, method in enumerate(methods):
+        group = [t for t in traces if t.method == method and t.fitness]
+        if not group:
+            continue
+        n = min(len(t.fitness) for t in group)
+        curves = np.array([t.best_so_far()[:n] for t in group])
+        x = np.arange(1, n + 1)
+        color = f"C{k}"
+        ax.plot(x, np.median(curves, axis=0), color=color, label=f"{LABELS[method]} (median)")
+        if len(group) > 1:
+            ax.fill_between(x, curves.min(axis=0), curves.max(axis=0), color=color, alpha=0.2,
+                            linewidth=0)
+    # collisions score 1e8 - t; show the walking range and leave those off the chart
+    walking = [f for t in traces for f in t.best_so_far() if f < 1e6]
+    if walking:
+        lo, hi = min(walking), max(walking)
+        pad = 0.05 * (hi - lo) + 1e-3 * abs(hi)
+        ax.set_ylim(lo - pad, hi + pad)
+        ax.text(0.99, 0.01, "collisions (fitness 1e8 - t) are above the chart", ha="right",
+                va="bottom", fontsize=7, transform=ax.transAxes)
+    ax.set_xlabel("evaluations")
+    ax.set_ylabel("best paper fitness so far (lower is better)")
+    ax.set_title(f"EASY4 locomotion, {len({t.seed for t in traces})} seeds (band: min to max)")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    save_figure(fig, path, dpi=90)
+
+
+def gait_plots(graph, out: Path, label: str, config) -> list[Path]:
+    """Gait diagram and side view of ``graph``; skipped with a message if unavailable."""
+    try:
+        from locomotion_env.episode_record import record_episode
+        from locomotion_env.plots import plot_gait, plot_sideview
+    except ImportError as exc:
+        print(f"gait plots skipped: {exc}")
+        return []
+    record = record_episode(graph, config, label=label)
+    paths = [out / "best_gait.png", out / "best_sideview.png"]
+    plot_gait(record, paths[0])
+    plot_sideview(record, paths[1])
+    return paths
+
+
+def distance_in(graphs: dict, seconds: float, task_cls, workers: int) -> dict:
+    """Forward distance p_x (m) of each graph after ``seconds`` of simulation."""
+    from locomotion_env import EnvConfig
+
+    cfg = EnvConfig().replace(MaxTime=seconds * 1000.0)
+    task = task_cls(cfg, nthread=workers)
+    keys = list(graphs)
+    res = task.evaluate_batch([graphs[k] for k in keys], [0] * len(keys))
+    task.close()
+    return {k: float(r.metrics.get("p_x", math.nan)) for k, r in zip(keys, res, strict=True)}
+
+
+def robustness(graph, out: Path, noise_seeds: int, config) -> str:
+    from locomotion_env.robustness import default_perturbations, evaluate_robustness, summarise
+
+    rows = evaluate_robustness(graph, config, default_perturbations(noise_seeds))
+    with open(out / "robustness.csv", "w", newline="", encoding="utf-8") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    lines = ["| condition | episodes | collisions | speed min / median / max (m/s) | "
+             "fitness min / median / max |", "|---|---|---|---|---|"]
+    for s in summarise(rows):
+        lines.append(f"| {s['perturbation']} | {s['n']} | {s['collisions']} | "
+                     f"{s['speed_min']:.3f} / {s['speed_median']:.3f} / {s['speed_max']:.3f} | "
+                     f"{_fmt(s['fitness_min'])} / {_fmt(s['fitness_median'])} / "
+                     f"{_fmt(s['fitness_max'])} |")
+    text = "\n".join(lines) + "\n"
+    (out / "robustness.md").write_text(text, encoding="utf-8")
+    return text
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parse_args(argv)
+    import bagel
+    from bolero_core.evolution.evolve_task import GraphLocomotionTask
+    from locomotion_env import EnvConfig
+
+    graph = bagel.load_graph(args.graph or Path(__file__).resolve().parents[2] / "graphs"
+                             / "easy4_cpg.yml")
+    env = EnvConfig().replace(MaxTime=args.max_time_ms)
+    out = args.out
+    out.mkdir(parents=True, exist_ok=True)
+    load0 = os.getloadavg()[0]
+    started = time.strftime("%Y-%m-%d %H:%M")
+    print(f"budget {args.budget_evals} evaluations per run, population {args.population}, "
+          f"seeds {args.seeds}, {args.workers} rollout threads, load average {load0:.1f}")
+    traces: list[Trace] = []
+    for seed in args.seeds:
+        for method in args.methods:
+            task = GraphLocomotionTask(env, nthread=args.workers)
+            trace = run_method(method, seed, graph, task, args.budget_evals, args.population,
+                               args.sigma)
+            task.close()
+            save_trace(trace, out / "runs")
+            traces.append(trace)
+            print(f"{method:12s} seed {seed}: best {trace.best_fitness:.3f} "
+                  f"speed {trace.best_metrics.get('mean_speed', math.nan):.3f} m/s, "
+                  f"{len(trace.fitness)} evals in {trace.elapsed[-1]:.0f} s, "
+                  f"walks after {trace.evals_to_walk} evals / {trace.time_to_walk} s", flush=True)
+    best = min(traces, key=lambda t: t.best_fitness)
+    dist20 = distance_in({(t.method, t.seed): t.best_graph for t in traces}, args.distance_seconds,
+                         GraphLocomotionTask, args.workers)
+    rows = run_rows(traces, dist20)
+    medians = median_rows(rows, args.methods)
+    load1 = os.getloadavg()[0]
+    header = (f"Locomotion benchmark, {started}, {platform.node()} ({os.cpu_count()} CPUs, "
+              f"load average {load0:.1f} at start, {load1:.1f} at end); budget "
+              f"{args.budget_evals} evaluations per run, population {args.population}, "
+              f"seeds {args.seeds}, sigma {args.sigma or 'SABRE default (0.1)'}, "
+              f"{args.max_time_ms / 1000:g} s episodes, "
+              f"{args.workers} rollout threads. Overall best: {best.method} seed {best.seed}.")
+    print(write_table(rows, medians, out, header))
+    bagel.save_graph(best.best_graph, out / "best.yml")
+    if not args.no_plots:
+        plot_curves(traces, args.methods, out / "learning_curves.png")
+        gait_plots(best.best_graph, out, f"{best.method} seed {best.seed}", env)
+    if not args.no_robustness:
+        print(robustness(best.best_graph, out, args.noise_seeds, env))
+    print(f"written to {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

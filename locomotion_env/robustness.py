@@ -1,0 +1,180 @@
+"""Robustness checks of a gait: the same controller on a changed robot or ground.
+
+A :class:`Perturbation` names one change: the ground's sliding friction, a torso
+mass factor, and the start-pose noise (rad). :func:`perturbed_robot` applies the
+physical changes to a copy of a compiled :class:`~locomotion_env.RobotModel`
+(the cached original is left alone); :func:`evaluate_robustness` scores a
+controller under a list of perturbations with the paper's fitness.
+
+Friction: the floor geom has contact priority 1, so its friction is the one
+MuJoCo uses for every contact with the ground; only the world body's geoms are
+changed. Torso mass: the torso's mass and its inertia are scaled together (the
+same shape, a denser body).
+"""
+
+from __future__ import annotations
+
+import copy
+import dataclasses
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import mujoco
+import numpy as np
+
+from .config import EnvConfig
+from .errors import LocomotionError
+from .evaluation import as_config, failed_metrics, run_episode
+from .fitness import EpisodeMetrics
+from .robot import RobotModel, load_robot
+
+__all__ = ["Perturbation", "default_perturbations", "perturbed_robot", "evaluate_robustness",
+           "summarise"]
+
+
+@dataclass(frozen=True)
+class Perturbation:
+    """One change of the benchmark.
+
+    Attributes
+    ----------
+    name : str
+        Label in tables.
+    friction : float or None
+        Sliding friction of the ground (nominal 0.8); None keeps it.
+    torso_mass_scale : float
+        Factor on the torso's mass and inertia (1.0 keeps it).
+    start_pose_noise : float
+        Standard deviation of the start joint angles (rad).
+    seeds : tuple of int
+        Evaluation seeds (start poses); one evaluation per seed.
+    """
+
+    name: str
+    friction: float | None = None
+    torso_mass_scale: float = 1.0
+    start_pose_noise: float = 0.0
+    seeds: tuple[int, ...] = (0,)
+
+    def __post_init__(self) -> None:
+        if self.friction is not None and not self.friction > 0:
+            raise LocomotionError(f"{self.name}: friction must be positive, got {self.friction!r}")
+        if not self.torso_mass_scale > 0:
+            raise LocomotionError(f"{self.name}: torso_mass_scale must be positive, "
+                                  f"got {self.torso_mass_scale!r}")
+        if not self.start_pose_noise >= 0:
+            raise LocomotionError(f"{self.name}: start_pose_noise must be >= 0, "
+                                  f"got {self.start_pose_noise!r}")
+        if not self.seeds:
+            raise LocomotionError(f"{self.name}: needs at least one seed")
+
+
+def default_perturbations(n_noise_seeds: int = 5, noise: float = 0.05) -> list[Perturbation]:
+    """The issue's checks: nominal, friction 0.7 and 0.9, torso +10 %, noisy start poses.
+
+    Parameters
+    ----------
+    n_noise_seeds : int
+        Start poses drawn for the noise check.
+    noise : float
+        Their standard deviation (rad per joint).
+    """
+    return [
+        Perturbation("nominal"),
+        Perturbation("friction 0.7", friction=0.7),
+        Perturbation("friction 0.9", friction=0.9),
+        Perturbation("torso +10 %", torso_mass_scale=1.1),
+        Perturbation(f"start noise {noise:g} rad", start_pose_noise=noise,
+                     seeds=tuple(range(1, n_noise_seeds + 1))),
+    ]
+
+
+def perturbed_robot(robot: RobotModel, friction: float | None = None,
+                    torso_mass_scale: float = 1.0) -> RobotModel:
+    """A copy of ``robot`` with the ground friction and the torso mass changed.
+
+    Parameters
+    ----------
+    robot : RobotModel
+        The compiled model (not modified).
+    friction : float, optional
+        Sliding friction of the ground geoms.
+    torso_mass_scale : float
+        Factor on the mass and inertia of the evaluation body (the torso).
+
+    Returns
+    -------
+    RobotModel
+        A new model; its ``model`` is a deep copy.
+    """
+    model = copy.deepcopy(robot.model)
+    if friction is not None:
+        ground = np.flatnonzero(model.geom_bodyid == 0)
+        if ground.size == 0:
+            raise LocomotionError("the model has no ground geom whose friction could change")
+        model.geom_friction[ground, 0] = float(friction)
+    if torso_mass_scale != 1.0:
+        model.body_mass[robot.body_id] *= torso_mass_scale
+        model.body_inertia[robot.body_id] *= torso_mass_scale
+    # derived quantities (e.g. the body's subtree mass) follow the edited fields
+    mujoco.mj_setConst(model, mujoco.MjData(model))
+    return dataclasses.replace(robot, model=model)
+
+
+def _one(controller: Any, robot: RobotModel, seed: int) -> EpisodeMetrics:
+    try:
+        return run_episode(controller, robot, seed).metrics(robot)
+    except LocomotionError:
+        raise
+    except Exception as exc:  # noqa: BLE001 - a broken episode is a failed evaluation
+        return failed_metrics(f"evaluation raised {type(exc).__name__}: {exc}")
+
+
+def evaluate_robustness(controller: Any, config: EnvConfig | None = None,
+                        perturbations: Iterable[Perturbation] | None = None
+                        ) -> list[dict[str, Any]]:
+    """Score ``controller`` under every perturbation (one core, one episode at a time).
+
+    Parameters
+    ----------
+    controller : graph, graph path, Behavior, OpenLoop or callable
+        Any controller :func:`locomotion_env.evaluate` accepts.
+    config : EnvConfig, optional
+        The nominal environment (default: EASY4, 30 s).
+    perturbations : iterable of Perturbation, optional
+        Default :func:`default_perturbations`.
+
+    Returns
+    -------
+    rows : list of dict
+        One per evaluation: ``perturbation``, ``seed``, ``fitness``, ``mean_speed``
+        (m/s), ``distance`` (m), ``collided`` (bool), ``failed`` (bool).
+    """
+    base = as_config(config)
+    rows: list[dict[str, Any]] = []
+    for p in perturbations if perturbations is not None else default_perturbations():
+        cfg = base.replace(StartPoseNoise=p.start_pose_noise)
+        robot = perturbed_robot(load_robot(cfg), p.friction, p.torso_mass_scale)
+        for seed in p.seeds:
+            m = _one(controller, robot, seed)
+            rows.append({"perturbation": p.name, "seed": int(seed), "fitness": float(m.fitness),
+                         "mean_speed": float(m.mean_speed), "distance": float(m.distance),
+                         "collided": bool(m.collided), "failed": bool(m.failed)})
+    return rows
+
+
+def summarise(rows: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
+    """Per perturbation: evaluations, collisions, and min/median/max of speed and fitness."""
+    out = []
+    for name in dict.fromkeys(r["perturbation"] for r in rows):
+        group = [r for r in rows if r["perturbation"] == name]
+        speed = np.array([r["mean_speed"] for r in group], dtype=float)
+        fit = np.array([r["fitness"] for r in group], dtype=float)
+        out.append({"perturbation": name, "n": len(group),
+                    "collisions": sum(r["collided"] or r["failed"] for r in group),
+                    "speed_min": float(np.nanmin(speed)), "speed_median": float(np.nanmedian(speed)),
+                    "speed_max": float(np.nanmax(speed)), "fitness_min": float(fit.min()),
+                    "fitness_median": float(np.median(fit)), "fitness_max": float(fit.max())})
+    return out
+

@@ -1,0 +1,79 @@
+"""Smoke test of benchmarks/locomotion/run_locomotion.py and the robustness helper."""
+
+from __future__ import annotations
+
+import csv
+import importlib.util
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+SCRIPT = ROOT / "benchmarks" / "locomotion" / "run_locomotion.py"
+
+
+def _load_script():
+    spec = importlib.util.spec_from_file_location("run_locomotion", SCRIPT)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules["run_locomotion"] = module
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_perturbed_robot_changes_a_copy():
+    import locomotion_env as le
+    from locomotion_env.robustness import perturbed_robot
+
+    robot = le.load_robot(le.EnvConfig())
+    before_friction = robot.model.geom_friction.copy()
+    before_mass = robot.model.body_mass.copy()
+    changed = perturbed_robot(robot, friction=0.7, torso_mass_scale=1.1)
+    ground = robot.model.geom_bodyid == 0
+    np.testing.assert_allclose(changed.model.geom_friction[ground, 0], 0.7)
+    np.testing.assert_allclose(changed.model.geom_friction[~ground], before_friction[~ground])
+    assert changed.model.body_mass[robot.body_id] == pytest.approx(1.1 * before_mass[robot.body_id])
+    np.testing.assert_array_equal(robot.model.geom_friction, before_friction)
+    np.testing.assert_array_equal(robot.model.body_mass, before_mass)
+
+
+def test_perturbation_rejects_bad_values():
+    from locomotion_env import LocomotionError
+    from locomotion_env.robustness import Perturbation
+
+    with pytest.raises(LocomotionError, match="friction"):
+        Perturbation("x", friction=0.0)
+    with pytest.raises(LocomotionError, match="torso_mass_scale"):
+        Perturbation("x", torso_mass_scale=-1.0)
+
+
+@pytest.mark.slow  # about 10 s of CPU (a dozen graph compilations); 40 s on a loaded machine
+def test_benchmark_script_tiny_budget(tmp_path):
+    pytest.importorskip("matplotlib")
+    mod = _load_script()
+    out = tmp_path / "loco"
+    assert mod.main(["--seeds", "1", "--budget-evals", "4", "--population", "2",
+                     "--max-time-ms", "1500", "--distance-seconds", "1.5", "--noise-seeds", "1", "--workers", "1",
+                     "--out", str(out)]) == 0
+    for name in ("table.md", "table.csv", "learning_curves.png", "robustness.md", "best.yml"):
+        assert (out / name).is_file(), name
+    with open(out / "table.csv", encoding="utf-8") as fh:
+        rows = list(csv.DictReader(fh))
+    runs = [r for r in rows if r["seed"] != "median"]
+    assert sorted(r["method"] for r in runs) == ["cmaes", "sabre", "sabre_fixed"]
+    for r in runs:
+        assert int(r["evals"]) == 4
+        with open(out / "runs" / f"{r['method']}-s0.csv", encoding="utf-8") as fh:
+            trace = list(csv.DictReader(fh))
+        assert len(trace) == 4
+        # the table's best is the minimum over the run's evaluations
+        assert float(r["fitness"]) == pytest.approx(min(float(t["fitness"]) for t in trace),
+                                                    rel=1e-5)
+    medians = {r["method"]: r for r in rows if r["seed"] == "median"}
+    assert float(medians["cmaes"]["ratio_to_cmaes"]) == pytest.approx(1.0)
+    robust = (out / "robustness.md").read_text(encoding="utf-8")
+    for cond in ("nominal", "friction 0.7", "friction 0.9", "torso +10 %", "start noise"):
+        assert cond in robust
+    assert not math.isnan(float(runs[0]["dist_20s"]))
