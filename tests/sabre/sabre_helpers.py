@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from bagel import Graph, InputPort, ParameterSpec
+from bolero_core.environment import Environment
 from sabre.tasks import SignalFitTask, pattern_graph, target_pattern
 
 #: A two-kernel joint trajectory that one kernel cannot follow.
@@ -51,3 +52,47 @@ def small_network() -> Graph:
     g.parameters["mix.in1.bias"] = ParameterSpec(-1.0, 1.0)
     g.validate()
     return g
+
+
+class SignalEnvironment(Environment):
+    """A bolero_core environment for the signal-fitting task (no physics).
+
+    Observation: the phase (one value); action: the joint angle (one value);
+    feedback: minus the RMSE against the two-kernel target over one cycle.
+    """
+
+    def __init__(self, n_steps: int = 50) -> None:
+        self.n_steps = n_steps
+        self.phase = phase_grid(n_steps)
+        self.target = target_pattern(self.phase, TWO_KERNELS, TWO_KERNEL_OFFSET)
+
+    def init(self) -> None:
+        self.t = 0
+        self.actions = np.zeros(self.n_steps)
+
+    def reset(self) -> None:
+        self.t = 0
+
+    def get_num_inputs(self) -> int:
+        return 1
+
+    def get_num_outputs(self) -> int:
+        return 1
+
+    def get_outputs(self, values: np.ndarray) -> None:
+        values[0] = self.phase[min(self.t, self.n_steps - 1)]
+
+    def set_inputs(self, values: np.ndarray) -> None:
+        self.actions[self.t] = values[0]
+
+    def step_action(self) -> None:
+        self.t += 1
+
+    def is_evaluation_done(self) -> bool:
+        return self.t >= self.n_steps
+
+    def get_feedback(self) -> np.ndarray:
+        return np.array([-np.sqrt(np.mean((self.actions - self.target) ** 2))])
+
+    def is_behavior_learning_done(self) -> bool:
+        return False
