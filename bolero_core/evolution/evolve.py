@@ -198,7 +198,8 @@ class EvolutionRun:
         layout.best_dir.mkdir()
         layout.config.write_text(_config_header(config) + yaml.safe_dump(
             config.to_dict(), sort_keys=False), encoding="utf-8")
-        metadata = collect_metadata(config.seed, workers=workers, dask=dask, resumed=[])
+        metadata = collect_metadata(config.seed, workers=_workers(workers, dask), dask=dask,
+                                    resumed=[])
         write_json(layout.metadata, metadata)
         return cls(config, layout, Sabre(config.sabre), metadata, workers=workers, dask=dask,
                    evaluator=evaluator)
@@ -239,7 +240,7 @@ class EvolutionRun:
         metadata = read_json(layout.metadata)
         extra = _read_logbook_extra(layout, sabre.generation)
         metadata.setdefault("resumed", []).append({"time": now_iso(), "generation": sabre.generation,
-                                                  "workers": workers, "dask": dask})
+                                                  "workers": _workers(workers, dask), "dask": dask})
         metadata.update(status="running", end_time=None)
         write_json(layout.metadata, metadata)
         run = cls(config, layout, sabre, metadata, workers=workers, dask=dask,
@@ -247,6 +248,9 @@ class EvolutionRun:
                   logbook_extra=extra, evaluator=evaluator)
         for log in (run.fitness_log, run.species_log):
             log.truncate(sabre.generation)
+        for path in layout.best_dir.glob("gen_*.yml"):  # from generations that run again
+            if int(path.stem.split("_")[1]) >= sabre.generation:
+                path.unlink()
         run._write_logbook()
         return run
 
@@ -426,6 +430,15 @@ class EvolutionRun:
         self.metadata.update(status=status, end_time=now_iso(), stop_reason=self.stop_reason,
                              wall_time_s=total)
         write_json(self.layout.metadata, self.metadata)
+
+
+def _workers(workers: int | None, dask: str | None) -> int | None:
+    """The number of local worker processes a run uses (None on Dask)."""
+    from ..parallel import available_cores
+
+    if dask is not None:
+        return None
+    return available_cores() if workers is None else int(workers)
 
 
 def _config_header(config: EvolveConfig) -> str:

@@ -167,3 +167,18 @@ def test_default_configuration():
     assert cfg.sabre.max_evaluations == 1000 and cfg.env.max_time_ms == 10000
     over = cfg.with_overrides(max_evaluations=7, seed=3, time_limit=0)
     assert over.sabre.max_evaluations == 7 and over.seed == 3 and over.time_limit is None
+
+
+def test_resume_after_a_crash_before_the_checkpoint_cuts_the_logs(capsys, tmp_path):
+    import shutil
+
+    full = tiny_run()
+    crashed = tmp_path / "crashed"
+    shutil.copytree(full, crashed)
+    (crashed / "checkpoints" / "gen_0002.pkl").unlink()  # generation 1 logged, not checkpointed
+    code, _, err = run_cli(capsys, "evolve", "--resume", crashed, "--workers", "1", "--quiet")
+    assert code == 0, err
+    assert (crashed / "fitness_log.csv").read_text() == (full / "fitness_log.csv").read_text()
+    assert (crashed / "best.yml").read_bytes() == (full / "best.yml").read_bytes()
+    assert sorted(p.name for p in (crashed / "best").iterdir()) == sorted(
+        p.name for p in (full / "best").iterdir())
