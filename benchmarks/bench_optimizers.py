@@ -240,6 +240,9 @@ def plot(results, names, functions, dims, path: Path) -> None:
 
     fig, axes = plt.subplots(len(dims), len(functions), figsize=(4 * len(functions),
                                                                  3 * len(dims)), squeeze=False)
+    # a fixed colour per optimizer, whichever runs are skipped in a panel
+    colours = {n: plt.cm.tab10(i % 10) for i, n in enumerate(names)}
+    styles = {n: "--" if n == BASELINE else ("-" if i < 10 else ":") for i, n in enumerate(names)}
     for j, fname in enumerate(functions):
         for i, d in enumerate(dims):
             ax = axes[i][j]
@@ -249,14 +252,17 @@ def plot(results, names, functions, dims, path: Path) -> None:
                     continue
                 evals, regrets = zip(*rec.curve, strict=True)
                 ax.step(list(evals) + [rec.n_evals], list(regrets) + [regrets[-1]],
-                        where="post", label=n, lw=2 if n == BASELINE else 1)
+                        where="post", label=n, color=colours[n],
+                        lw=2 if n == BASELINE else 1, ls=styles[n])
             ax.set_yscale("log")
             ax.axhline(TARGET, color="k", ls=":", lw=0.8)
             ax.set_title(f"{fname}, {d}-D", fontsize=9)
             ax.set_xlabel("evaluations", fontsize=8)
             ax.set_ylabel("best regret", fontsize=8)
-    axes[0][0].legend(fontsize=6)
-    fig.tight_layout()
+    handles = [plt.Line2D([], [], color=colours[n], ls=styles[n]) for n in names]
+    fig.legend(handles, names, loc="lower center", ncol=min(len(names), 6), fontsize=7)
+    fig.subplots_adjust(bottom=0.12)
+    fig.tight_layout(rect=(0, 0.06, 1, 1))
     fig.savefig(path, dpi=100)
     plt.close(fig)
 
