@@ -182,3 +182,14 @@ def test_resume_after_a_crash_before_the_checkpoint_cuts_the_logs(capsys, tmp_pa
     assert (crashed / "best.yml").read_bytes() == (full / "best.yml").read_bytes()
     assert sorted(p.name for p in (crashed / "best").iterdir()) == sorted(
         p.name for p in (full / "best").iterdir())
+
+
+def test_worker_processes_give_the_same_generation(capsys, tmp_path):
+    config = write_tiny_config(tmp_path)
+    out = tmp_path / "pool"
+    code, _, err = run_cli(capsys, "evolve", "--config", config, "--max-generations", "1",
+                           "--workers", "2", "--out", out, "--quiet")
+    assert code == 0, err
+    serial = [r for r in _rows(RunLayout(tiny_run()).fitness_log) if r["generation"] == "0"]
+    assert _rows(out / "fitness_log.csv") == serial
+    assert json.loads((out / "metadata.json").read_text())["workers"] == 2
