@@ -62,9 +62,7 @@ ALIASES = {"sabre_behaivor_search": "sabre_behavior_search"}
 # name -> episodes a behaviour search learns in the protocol (default 8)
 SEARCH_EPISODES = {"sabre_behavior_search": 3}
 # name -> why it does not conform yet (reported to its owner; xfail, not strict)
-KNOWN_FAILURES = {
-    "locomotion_environment": "after init it holds a mujoco Rollout, which cannot be pickled",
-}
+KNOWN_FAILURES: dict[str, str] = {}
 MAX_STEPS = 60  # environment steps per protocol run (long episodes are cut)
 SEED_NAMES = ("random_state", "seed")
 
