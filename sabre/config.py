@@ -71,8 +71,8 @@ class OperatorRates:
     remove_node: float = _rate(0.01, "remove a hidden atomic node without declared parameters")
     change_node_type: float = _rate(0.01, "change a hidden atomic node's type (same arity)")
     change_merge_type: float = _rate(0.01, "change an input port's merge type")
-    add_kernel: float = _rate(0.05, "add a Gaussian kernel to a joint pattern")
-    remove_kernel: float = _rate(0.03, "remove a Gaussian kernel from a joint pattern")
+    add_kernel: float = _rate(0.02, "add a Gaussian kernel to a joint pattern")
+    remove_kernel: float = _rate(0.01, "remove a Gaussian kernel from a joint pattern")
     crossover: float = _rate(0.5, "offspring made by innovation-aligned crossover of two parents")
 
 

@@ -15,8 +15,8 @@ hall_of_fame_size: 10         # best distinct individuals kept
 
 operators:                    # probability that each operator is applied to one offspring
   perturb: 0.9                # self-adaptive Gaussian perturbation of the parameters
-  add_kernel: 0.05            # add a Gaussian kernel to a joint pattern
-  remove_kernel: 0.03         # remove a kernel (a joint keeps structure.min_kernels)
+  add_kernel: 0.02            # add a Gaussian kernel to a joint pattern
+  remove_kernel: 0.01         # remove a kernel (a joint keeps structure.min_kernels)
   add_edge: 0.01              # add an edge between two unconnected ports
   remove_edge: 0.01           # remove an edge SABRE added
   add_node: 0.01              # split an edge with a new node (type from structure.node_types)

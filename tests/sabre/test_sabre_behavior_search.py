@@ -46,9 +46,10 @@ def test_controller_drives_sabre_from_a_listing_2_config(run_dir):
     controller = build_controller(run_dir / "learn.yml")
     search = controller.behavior_search
     history = controller.learn()
-    assert len(history) == 40
     sabre = search.sabre
-    assert sabre.evaluations == 40 and sabre.generation > 5  # elites are not re-evaluated
+    # whole generations are evaluated as batches, so the last one may pass 40
+    assert len(history) == sabre.evaluations >= 40
+    assert sabre.generation > 5  # elites are not re-evaluated
     assert search.is_behavior_learning_done()
     # feedback is a reward; SABRE's fitness is its negation
     assert sabre.best.fitness.values[0] == pytest.approx(-max(history))
