@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import logging
 import os
+import pickle
 import queue
 import time
 import uuid
@@ -74,12 +75,17 @@ class _TaskPlugin(WorkerPlugin):
         os.environ[THREADS_VARIABLE] = "1"
 
 
-def _run_chunk(candidates: list, seeds: list[int], plugin: str, failure_fitness: float) -> list:
-    """Evaluate a chunk on a worker (the function each Dask task runs)."""
+def _run_chunk(payload: bytes, plugin: str, failure_fitness: float) -> list:
+    """Evaluate a chunk on a worker (the function each Dask task runs).
+
+    The candidates come pickled, as bytes: the scheduler unpickles task
+    arguments, which for a large graph costs as much as a short evaluation.
+    """
     worker = get_worker()
     key = str(worker.get_current_task())
     _RUNNING[key] = time.monotonic()
     try:
+        candidates, seeds = pickle.loads(payload)
         return evaluate_chunk(worker.plugins[plugin].task, candidates, seeds, failure_fitness)
     finally:
         _RUNNING.pop(key, None)
@@ -256,10 +262,11 @@ class DaskEvaluator(Evaluator):
         for _ in jobs:
             self._serial += 1
             keys.append(f"bolero-eval-{self._token}-{self._serial}")
+        payloads = [pickle.dumps(([candidates[i] for i in job], [seeds[i] for i in job]),
+                                 protocol=pickle.HIGHEST_PROTOCOL) for job in jobs]
         futures = self.client.map(
-            _run_chunk, [[candidates[i] for i in job] for job in jobs],
-            [[seeds[i] for i in job] for job in jobs], plugin=self._plugin,
-            failure_fitness=self.failure_fitness, key=keys, pure=False,
+            _run_chunk, payloads, plugin=self._plugin, failure_fitness=self.failure_fitness,
+            key=keys, pure=False,
         )
         now = time.monotonic()
         for key, future, job in zip(keys, futures, jobs, strict=True):
