@@ -94,7 +94,8 @@ def _compare_back_ends(task, task_kind: str, client) -> list:
         pool = _sabre_run(ev, task_kind)
     with DaskEvaluator(task, client) as ev:
         dask = _sabre_run(ev, task_kind)
-    assert bits(serial) == bits(pool) == bits(dask)
+    assert bits(pool) == bits(serial), "the 2-worker pool differs from the serial run"
+    assert bits(dask) == bits(serial), "the 2-worker Dask cluster differs from the serial run"
     return serial[0]
 
 
