@@ -14,16 +14,18 @@ from __future__ import annotations
 import numpy as np
 
 from .nodetypes import EPSILON, SIGMOID_SLOPE
-from .plan import OpPlan, Plan, PortPlan, build_plan
+from .plan import OpPlan, Plan, PortPlan
 
-__all__ = ["BatchProgram", "generate_batch_source"]
+__all__ = ["BatchCode", "BatchProgram", "generate_batch_source"]
 
 _UFUNCS = {
     "_mul": np.multiply, "_add": np.add, "_div": np.divide, "_less": np.less,
     "_greater": np.greater, "_not": np.logical_not, "_fabs": np.fabs, "_sqrt": np.sqrt,
     "_exp": np.exp, "_copy": np.copyto, "_median": np.median, "_where": np.where,
     "_sin": np.sin, "_cos": np.cos, "_tan": np.tan, "_asin": np.arcsin, "_acos": np.arccos,
-    "_tanh": np.tanh, "_atan2": np.arctan2, "_pow": np.power, "_fmod": np.fmod,
+    "_tanh": np.tanh, "_atan2": np.arctan2, "_fmod": np.fmod,
+    # the C library's pow, as the single-instance back-end (numpy's power has its own SIMD code)
+    "_pow": np.float_power,
 }
 _UNARY = {"SIN": "_sin", "COS": "_cos", "TAN": "_tan", "ASIN": "_asin", "ACOS": "_acos",
           "TANH": "_tanh", "SQRT": "_sqrt", "ABS": "_fabs"}
@@ -232,42 +234,91 @@ def generate_batch_source(plan: Plan) -> tuple[str, list[int]]:
     return "\n".join(src) + "\n", externs
 
 
+class BatchCode:
+    """The compiled factory of a plan, shared by every batched engine of its structure.
+
+    Attributes
+    ----------
+    source : str
+        Generated code.
+    extern_ops : list of int
+        Indices (into the live operations) of extern nodes.
+    make : callable
+        The factory ``_make(T, V, U, M, E, K, X)``.
+    """
+
+    def __init__(self, plan: Plan) -> None:
+        self.source, self.extern_ops = generate_batch_source(plan)
+        namespace = dict(_UFUNCS)
+        namespace["__builtins__"] = {}
+        exec(compile(self.source, "<bagel compiled batch graph>", "exec"), namespace)  # noqa: S102
+        self.make = namespace["_make"]
+
+
 class BatchProgram:
     """Engine for ``batch`` instances (see the module docstring).
 
     Parameters
     ----------
-    graph : Graph
-        A valid graph.
+    plan : Plan
+        The plan of a valid graph.
     batch : int
         Number of instances.
     table : list of float or array, shape (batch,)
         Parameter table (full :class:`bagel.ParameterView` order).
+    code : BatchCode, optional
+        Compiled code of ``plan`` (compiled here if not given).
+    sequence : callable, optional
+        Returns the :class:`bagel.codegen_sequence.SequenceProgram` of ``plan`` (for
+        :meth:`run`; None when the graph has extern nodes).
     """
 
-    def __init__(self, graph, batch: int, table: list) -> None:
-        self.plan = build_plan(graph)
+    def __init__(self, plan: Plan, batch: int, table: list, code: BatchCode | None = None,
+                 sequence=None) -> None:
+        self.plan = plan
         self.batch = batch
-        ops = self.plan.live_ops()
-        self.source, self.extern_ops = generate_batch_source(self.plan)
+        ops = plan.live_ops()
+        code = BatchCode(plan) if code is None else code
+        self.source, self.extern_ops = code.source, code.extern_ops
         n = batch
-        self.V = np.zeros((self.plan.n_slots, n))
-        self.U = np.zeros((self.plan.n_inputs, n))
+        self.V = np.zeros((plan.n_slots, n))
+        self.U = np.zeros((plan.n_inputs, n))
         self.M = np.zeros((6, n))
         max_e = max((len(p.edges) + 1 for op in ops for p in op.ports), default=1)
         self.E = np.zeros((max_e, n))
         self.K = np.zeros((1, n), dtype=bool)
-        n_out = len(self.plan.outputs)
-        self._out = self.V[self.plan.n_slots - n_out:] if n_out else np.zeros((0, n))
+        n_out = len(plan.outputs)
+        self._out = self.V[plan.n_slots - n_out:] if n_out else np.zeros((0, n))
         self._extern_params = {k: ops[k].extern[1] for k in self.extern_ops}
         self.externs = {k: ops[k].extern[0]({name: table[i] for name, i in
                                              self._extern_params[k].items()}, batch)
                         for k in self.extern_ops}
-        namespace = dict(_UFUNCS)
-        namespace["__builtins__"] = {}
-        exec(compile(self.source, "<bagel compiled batch graph>", "exec"), namespace)  # noqa: S102
-        self._make = namespace["_make"]
+        self._make = code.make
+        self._sequence = sequence
         self.set_table(table, _init=True)
+
+    @property
+    def can_run(self) -> bool:
+        """Whether :meth:`run` computes whole sequences (no extern nodes)."""
+        return self._sequence is not None and not self.extern_ops
+
+    def run(self, inputs: np.ndarray) -> np.ndarray:
+        """``inputs`` shape (n_steps, batch, n_inputs) -> outputs (n_steps, batch, n_outputs).
+
+        Each instance gets what a single-instance evaluator stepping it gives, bit for bit
+        (:mod:`bagel.codegen_sequence`); :meth:`step` uses numpy's own sin, exp, ... (which
+        may differ from the C library's by an ulp).
+        """
+        program = self._sequence()
+        seqs = [np.ascontiguousarray(inputs[:, :, i].T) for i in range(inputs.shape[2])]
+        slots = program.state_slots
+        out, state = program.run(self._table, seqs, [self.V[s] for s in slots],
+                                 inputs.shape[0], self.batch)
+        for s, v in zip(slots, state, strict=True):
+            self.V[s] = v
+        if inputs.shape[0] and len(self.plan.outputs):
+            self._out[...] = out[:, -1, :].T
+        return out.transpose(1, 0, 2)
 
     def set_table(self, table: list, _init: bool = False) -> None:
         self._table = list(table)

@@ -5,11 +5,17 @@ numbers the generator itself chose (never text from a graph file). Parameters an
 values that carry over between steps (delays) live in closure cells, so a step is one call of
 one function without lists or dicts, and :mod:`math` functions are called directly.
 
+Operations whose value cannot change from step to step (see :mod:`bagel.dataflow`) are
+computed once, when the closures are built (at compile time and after a parameter change).
+
 IEEE semantics without guarding: Python's ``math`` raises where C returns NaN or inf
 (``math.sin(inf)``, ``1.0 / 0.0``, ``math.exp(1000)``). The generated ``fast`` step uses the
 raising functions; it writes its state only at the end, so when it raises, the same step is
-run again by the ``safe`` variant, whose helpers return the C results. Graphs with extern nodes
-(which have side effects) always use the safe variant.
+run again by the ``safe`` variant, whose helpers return the C results. Each safe helper gives
+exactly the fast function's result wherever that one does not raise (``_pow`` uses
+``numpy.float_power``, which calls the C library's ``pow`` like :func:`math.pow`; numpy's
+``power`` does not), so a node's value never depends on whether another node of the same step
+raised. Graphs with extern nodes (which have side effects) always use the safe variant.
 """
 
 from __future__ import annotations
@@ -18,10 +24,11 @@ import math
 
 import numpy as np
 
+from .dataflow import Dataflow, analyse
 from .nodetypes import EPSILON, SIGMOID_SLOPE
-from .plan import OpPlan, Plan, PortPlan, build_plan
+from .plan import OpPlan, Plan, PortPlan
 
-__all__ = ["ScalarProgram", "generate_scalar_source"]
+__all__ = ["ScalarCode", "ScalarProgram", "generate_scalar_source"]
 
 _NAN = math.nan
 _INF = math.inf
@@ -51,8 +58,9 @@ def _fsigmoid(x: float) -> float:
 
 
 def _pow(x: float, y: float) -> float:
+    # float_power runs the C library's pow (as math.pow does); power has its own SIMD code
     with np.errstate(all="ignore"):
-        return float(np.power(np.float64(x), np.float64(y)))
+        return float(np.float_power(x, y))
 
 
 def _fmod(x: float, y: float) -> float:
@@ -96,31 +104,30 @@ _SLOPE = repr(float(SIGMOID_SLOPE))
 
 
 class _Gen:
-    """Generates the body of one step function."""
+    """Generates the body of one step function (or, with ``constant=True``, the factory lines
+    of the constant operations, always with the safe helpers)."""
 
-    def __init__(self, plan: Plan, ops: list[OpPlan], safe: bool) -> None:
+    def __init__(self, plan: Plan, ops: list[OpPlan], flow: Dataflow, safe: bool,
+                 const_prefix: str = "c") -> None:
         self.plan = plan
         self.ops = ops
+        self.flow = flow
         self.safe = safe
         self.lines: list[str] = []
         self.tmp = 0
-        written_at = {}
-        for i, op in enumerate(ops):
-            for s in op.outs:
-                written_at[s] = i
-        # a slot read by an op at or before its writer carries the previous step's value
-        self.state = sorted({s for i, op in enumerate(ops) for s in op.reads()
-                             if i <= written_at[s]})
-        self.written: set[int] = set()
+        self.state = flow.state
+        # slot -> name of its value once written in this step (v: computed, k: constant)
+        self.names: dict[int, str] = {}
         self.params_used: set[int] = set()
         self.consts: list[str] = []  # factory lines: values of ports without edges
+        self.const_prefix = const_prefix
 
     def new_tmp(self) -> str:
         self.tmp += 1
         return f"t{self.tmp}"
 
     def value(self, slot: int) -> str:
-        return f"v{slot}" if slot in self.written else f"s{slot}"
+        return self.names.get(slot, f"s{slot}")
 
     def p(self, index: int) -> str:
         self.params_used.add(index)
@@ -138,7 +145,7 @@ class _Gen:
         once in the factory.
         """
         if not port.edges and port.external is None:
-            name = f"c{len(self.consts)}"
+            name = f"{self.const_prefix}{len(self.consts)}"
             self.consts.append(f"{name} = {self.merge_expr(port)}")
             return name
         return self.merge_expr(port)
@@ -206,35 +213,52 @@ class _Gen:
             return f"({args[1]} if abs({args[0]}) < {_EPS} else {args[2]})"
         raise ValueError(f"unknown node type {kind!r}")
 
+    def op(self, k: int, op: OpPlan, name: str) -> None:
+        """Emit the statements of operation ``k``; its single output is called ``name``."""
+        args = []
+        for port in op.ports:
+            expr = self.merge(port)
+            if len(op.ports) == 1 and op.kind != "EXTERN":
+                args.append(f"({expr})")
+            elif expr.isidentifier():
+                args.append(expr)
+            else:
+                t = self.new_tmp()
+                self.lines.append(f"{t} = {expr}")
+                args.append(t)
+        if op.kind == "EXTERN":
+            outs = ", ".join(f"v{s}" for s in op.outs)
+            call = f"x{k}.step([{', '.join(args)}])"
+            if op.outs:
+                self.lines.append(f"{outs}, = {call}" if len(op.outs) == 1 else f"{outs} = {call}")
+                for s in op.outs:
+                    self.lines.append(f"v{s} = float(v{s})")
+            else:
+                self.lines.append(call)
+        else:
+            self.lines.append(f"{name} = {self.function(op.kind, args)}")
+
+    def constants(self) -> list[str]:
+        """Factory lines computing the constant operations (in step order)."""
+        for k, op in enumerate(self.ops):
+            if self.flow.constant[k]:
+                self.op(k, op, f"k{op.outs[0]}")
+                self.names[op.outs[0]] = f"k{op.outs[0]}"
+        return self.lines
+
     def body(self) -> list[str]:
         n_in = self.plan.n_inputs
         if n_in:
             self.lines.append(", ".join(f"u{i}" for i in range(n_in)) + (" = u" if n_in > 1 else ", = u"))
         for k, op in enumerate(self.ops):
-            args = []
-            for port in op.ports:
-                expr = self.merge(port)
-                if len(op.ports) == 1 and op.kind != "EXTERN":
-                    args.append(f"({expr})")
-                else:
-                    t = self.new_tmp()
-                    self.lines.append(f"{t} = {expr}")
-                    args.append(t)
-            if op.kind == "EXTERN":
-                outs = ", ".join(f"v{s}" for s in op.outs)
-                call = f"x{k}.step([{', '.join(args)}])"
-                if op.outs:
-                    self.lines.append(f"{outs}, = {call}" if len(op.outs) == 1 else f"{outs} = {call}")
-                    for s in op.outs:
-                        self.lines.append(f"v{s} = float(v{s})")
-                else:
-                    self.lines.append(call)
-            else:
-                self.lines.append(f"v{op.outs[0]} = {self.function(op.kind, args)}")
-            self.written.update(op.outs)
+            if self.flow.constant[k]:
+                self.names[op.outs[0]] = f"k{op.outs[0]}"
+                continue
+            self.op(k, op, f"v{op.outs[0]}" if op.outs else "")
+            self.names.update((s, f"v{s}") for s in op.outs)
         for s in self.state:
-            self.lines.append(f"s{s} = v{s}")
-        outs = ", ".join(f"v{s}" for s in self.plan.outputs)
+            self.lines.append(f"s{s} = {self.names[s]}")
+        outs = ", ".join(self.names[s] for s in self.plan.outputs)
         self.lines.append(f"return _array(({outs}{',' if len(self.plan.outputs) == 1 else ''}))")
         return self.lines
 
@@ -246,19 +270,22 @@ def generate_scalar_source(plan: Plan, has_extern: bool) -> tuple[str, list[int]
     operation index to extern object. The factory returns ``(step, get_state)``.
     """
     ops = plan.live_ops()
-    risky = any(op.kind in _RISKY for op in ops)
+    flow = analyse(ops)
+    risky = any(op.kind in _RISKY for k, op in enumerate(ops) if not flow.constant[k])
     if has_extern or not risky:
         variants = [("_safe", True)]
     else:
         variants = [("_fast", False), ("_safe", True)]
+    const_gen = _Gen(plan, ops, flow, safe=True, const_prefix="d")
+    const_lines = const_gen.constants()
     bodies = []
     gens = []
     for name, safe in variants:
-        g = _Gen(plan, ops, safe)
+        g = _Gen(plan, ops, flow, safe)
         bodies.append((name, g.body()))
         gens.append(g)
-    state = gens[0].state
-    params = sorted(set().union(*(g.params_used for g in gens)))
+    state = flow.state
+    params = sorted(set().union(const_gen.params_used, *(g.params_used for g in gens)))
     externs = [k for k, op in enumerate(ops) if op.kind == "EXTERN"]
     src = ["def _make(T, S, X):"]
     for i in params:
@@ -267,8 +294,8 @@ def generate_scalar_source(plan: Plan, has_extern: bool) -> tuple[str, list[int]
         src.append(f"    s{s} = S[{j}]")
     for k in externs:
         src.append(f"    x{k} = X[{k}]")
-    consts = gens[0].consts  # the same in every variant
-    src.extend(f"    {line}" for line in consts)
+    # ports without edges (the same in every variant), then the constant operations
+    src.extend(f"    {line}" for line in gens[0].consts + const_gen.consts + const_lines)
     nonlocal_line = f"        nonlocal {', '.join(f's{s}' for s in state)}" if state else None
     for name, lines in bodies:
         src.append(f"    def {name}(u):")
@@ -289,26 +316,25 @@ def generate_scalar_source(plan: Plan, has_extern: bool) -> tuple[str, list[int]
     return "\n".join(src) + "\n", state, externs
 
 
-class ScalarProgram:
-    """Engine for one instance (see the module docstring).
+class ScalarCode:
+    """The compiled factory of a plan, shared by every engine of graphs with its structure.
 
-    Parameters
+    Attributes
     ----------
-    graph : Graph
-        A valid graph.
-    table : list of float
-        Parameter table (full :class:`bagel.ParameterView` order).
+    source : str
+        Generated code.
+    state_slots : list of int
+        Slots carried between steps (the order of ``get_state``).
+    extern_ops : list of int
+        Indices (into the live operations) of extern nodes.
+    make : callable
+        The factory ``_make(T, S, X)``.
     """
 
-    def __init__(self, graph, table: list) -> None:
-        self.plan = build_plan(graph)
-        ops = self.plan.live_ops()
+    def __init__(self, plan: Plan) -> None:
+        ops = plan.live_ops()
         has_extern = any(op.kind == "EXTERN" for op in ops)
-        self.source, self.state_slots, self.extern_ops = generate_scalar_source(self.plan, has_extern)
-        self.externs = {k: ops[k].extern[0]({n: float(table[i]) for n, i in ops[k].extern[1].items()},
-                                            None)
-                        for k in self.extern_ops}
-        self._extern_params = {k: ops[k].extern[1] for k in self.extern_ops}
+        self.source, self.state_slots, self.extern_ops = generate_scalar_source(plan, has_extern)
         namespace = {"_array": np.array, "_min": min, "_max": max, "_median": _median,
                      "__builtins__": {"abs": abs, "float": float, "ValueError": ValueError,
                                       "ZeroDivisionError": ZeroDivisionError,
@@ -318,8 +344,38 @@ class ScalarProgram:
             namespace[f"{name}_s"] = safe
         code = compile(self.source, "<bagel compiled graph>", "exec")
         exec(code, namespace)  # noqa: S102 - source generated above from numbers only
-        self._make = namespace["_make"]
-        self._namespace = namespace
+        self.make = namespace["_make"]
+
+
+class ScalarProgram:
+    """Engine for one instance (see the module docstring).
+
+    Parameters
+    ----------
+    plan : Plan
+        The plan of a valid graph.
+    table : list of float
+        Parameter table (full :class:`bagel.ParameterView` order).
+    code : ScalarCode, optional
+        Compiled code of ``plan`` (compiled here if not given).
+    sequence : callable, optional
+        Returns the :class:`bagel.codegen_sequence.SequenceProgram` of ``plan`` (for
+        :meth:`run`; None when the graph has extern nodes).
+    """
+
+    def __init__(self, plan: Plan, table: list, code: ScalarCode | None = None,
+                 sequence=None) -> None:
+        self.plan = plan
+        ops = plan.live_ops()
+        code = ScalarCode(plan) if code is None else code
+        self.code = code
+        self.source, self.state_slots, self.extern_ops = code.source, code.state_slots, code.extern_ops
+        self.externs = {k: ops[k].extern[0]({n: float(table[i]) for n, i in ops[k].extern[1].items()},
+                                            None)
+                        for k in self.extern_ops}
+        self._extern_params = {k: ops[k].extern[1] for k in self.extern_ops}
+        self._make = code.make
+        self._sequence = sequence
         self._table = [float(x) for x in table]
         self._build([0.0] * len(self.state_slots))
 
@@ -328,6 +384,21 @@ class ScalarProgram:
 
     def step(self, inputs: list[float]) -> np.ndarray:
         return self._step(inputs)
+
+    @property
+    def can_run(self) -> bool:
+        """Whether :meth:`run` computes whole sequences (no extern nodes)."""
+        return self._sequence is not None and not self.extern_ops
+
+    def run(self, inputs: np.ndarray) -> np.ndarray:
+        """``inputs`` shape (n_steps, n_inputs) -> outputs shape (n_steps, n_outputs), as
+        ``n_steps`` calls of :meth:`step` would give them (see :mod:`bagel.codegen_sequence`)."""
+        program = self._sequence()
+        seqs = [inputs[None, :, i] for i in range(inputs.shape[1])]
+        state = [np.array([v]) for v in self._get_state()]
+        out, state = program.run(self._table, seqs, state, inputs.shape[0], 1)
+        self._build([float(v[0]) for v in state])
+        return out[0]
 
     def reset(self) -> None:
         self._build([0.0] * len(self.state_slots))

@@ -7,22 +7,27 @@ Back-ends (all compute the same numbers; tests hold them to 1e-12):
 ``"compiled"``
     Generated straight-line code: plain Python floats and :mod:`math` for one instance
     (:mod:`bagel.codegen_scalar`), one preallocated numpy operation per step of a node for a
-    batch (:mod:`bagel.codegen_batch`).
+    batch (:mod:`bagel.codegen_batch`). :meth:`Evaluator.run` computes all steps of a known
+    input sequence at once (:mod:`bagel.codegen_sequence`), with exactly the numbers of the
+    single-instance code, for every instance of a batch. Code is shared between evaluators
+    of graphs with the same structure (:mod:`bagel.compile_cache`).
 
 Parameters of the graph (see :class:`bagel.ParameterView`) can be replaced after compiling
 with :meth:`Evaluator.set_parameters`; a batched evaluator accepts one vector per instance, so
-a population of graphs with the same structure and different parameters runs as one batch.
+a population of graphs with the same structure and different parameters runs as one batch
+(:meth:`Evaluator.stack` builds one from the graphs themselves).
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 
 import numpy as np
 
 from .errors import BagelError, did_you_mean
 from .model import Graph
 from .parameters import ParameterView, iter_slots
+from .structure import parameter_table, structure_key
 
 __all__ = ["Evaluator", "BACKENDS"]
 
@@ -60,14 +65,14 @@ class Evaluator:
 
     def __init__(self, graph: Graph, batch: int | None = None, backend: str = "compiled",
                  parameters: ParameterView | None = None) -> None:
-        from .validate import validate
+        from .compile_cache import compiled_for
 
         if backend not in BACKENDS:
             raise BagelError(f"unknown evaluator backend {backend!r}{did_you_mean(backend, BACKENDS)}"
                              f" (choose from {', '.join(BACKENDS)})")
         if batch is not None and (not isinstance(batch, int | np.integer) or batch < 1):
             raise BagelError(f"batch must be a positive integer or None, got {batch!r}")
-        validate(graph)
+        shared = compiled_for(graph)  # checks the graph (once per structure)
         self.graph = graph.copy()
         self.batch = None if batch is None else int(batch)
         self.backend = backend
@@ -75,13 +80,23 @@ class Evaluator:
         self.output_names = self.graph.output_names
         self._n_in = len(self.input_names)
         self._n_out = len(self.output_names)
-        self._full = ParameterView(self.graph)
-        self._table: list = self._full.get().tolist()
-        view = parameters if parameters is not None else self._full
-        self._view_lower, self._view_upper = view.lower, view.upper
-        self.parameter_names = list(view.names)
-        self._view_index = np.array([self._full.index(n) for n in view.names], dtype=int)
+        self._shared = shared
+        self._table: list = parameter_table(self.graph).tolist()
+        if parameters is None:
+            names, self._view_lower, self._view_upper = shared.names, shared.lower, shared.upper
+        else:
+            names = parameters.names
+            self._view_lower, self._view_upper = parameters.lower, parameters.upper
+        self.parameter_names = list(names)
+        self._view_index = np.array([self._full_index(n) for n in names], dtype=int)
         self._engine = self._make_engine()
+
+    def _full_index(self, name: str) -> int:
+        try:
+            return self._shared.index[name]
+        except KeyError:
+            raise BagelError(f"unknown parameter {name!r}"
+                             f"{did_you_mean(name, self._shared.names)}") from None
 
     def _make_engine(self):
         n = 1 if self.batch is None else self.batch
@@ -90,18 +105,61 @@ class Evaluator:
 
             return _ArrayAdapter(Interpreter(self.graph, self.batch, self._table), n,
                                  self.batch is None)
+        shared = self._shared
+        sequence = None if shared.has_extern else shared.sequence
         if self.batch is None:
             from .codegen_scalar import ScalarProgram
 
-            return ScalarProgram(self.graph, self._table)
+            return ScalarProgram(shared.plan, self._table, shared.scalar(), sequence)
         from .codegen_batch import BatchProgram
 
-        return BatchProgram(self.graph, self.batch, self._table)
+        return BatchProgram(shared.plan, self.batch, self._table, shared.batch(), sequence)
+
+    @classmethod
+    def stack(cls, items: Sequence[Graph | Evaluator], backend: str = "compiled") -> Evaluator:
+        """One batched evaluator for graphs of the same structure, each with its own numbers.
+
+        Instance ``i`` computes what ``items[i]`` computes alone: a graph's own weights,
+        biases and defaults (read as ``graph.compile()`` reads them, not checked against the
+        declared bounds), or a single-instance evaluator's current parameters.
+
+        Parameters
+        ----------
+        items : sequence of Graph or Evaluator
+            At least one; all with the same :func:`bagel.structure.structure_key` and no
+            extern nodes.
+        backend : {"compiled", "interpreter"}
+
+        Returns
+        -------
+        Evaluator
+            With ``batch = len(items)``, reset; its parameter vector is every parameter.
+
+        Raises
+        ------
+        BagelError
+            For an empty sequence, extern nodes, or structures that differ.
+        """
+        graphs = [it.graph if isinstance(it, Evaluator) else it for it in items]
+        if not graphs:
+            raise BagelError("stack needs at least one graph")
+        keys = [structure_key(g) for g in graphs]
+        if keys[0] is None:
+            raise BagelError("stack needs graphs without extern nodes (and with valid values)")
+        for i, key in enumerate(keys):
+            if key != keys[0]:
+                raise BagelError(f"stack: graph {i} does not have the structure of graph 0")
+        ev = cls(graphs[0], batch=len(graphs), backend=backend)
+        rows = np.stack([it.all_parameters() if isinstance(it, Evaluator) else parameter_table(it)
+                         for it in items])
+        ev._table = _columns(rows)
+        ev._engine.set_table(ev._table)
+        return ev
 
     # ------------------------------------------------------------------ pickling
     def __getstate__(self) -> dict:
         # generated code cannot be pickled: keep what rebuilds it, and the run state
-        state = {k: v for k, v in self.__dict__.items() if k != "_engine"}
+        state = {k: v for k, v in self.__dict__.items() if k not in ("_engine", "_shared")}
         if self.backend == "interpreter":
             state["_engine"] = self._engine
         else:
@@ -109,8 +167,11 @@ class Evaluator:
         return state
 
     def __setstate__(self, state: dict) -> None:
+        from .compile_cache import compiled_for
+
         engine_state = state.pop("_engine_state", None)
         self.__dict__.update(state)
+        self._shared = compiled_for(self.graph)
         if "_engine" not in state:
             self._engine = self._make_engine()
             self._engine.set_state(engine_state)
@@ -194,9 +255,15 @@ class Evaluator:
     def run(self, inputs) -> np.ndarray:
         """Run ``len(inputs)`` steps from the current state.
 
+        The compiled back-end computes all steps at once (:mod:`bagel.codegen_sequence`;
+        graphs with extern nodes are stepped), giving every instance exactly the numbers of
+        a single-instance evaluator's steps, whatever its batch. (A batched :meth:`step`
+        uses numpy's own sin, tan, exp, ..., which may differ from the C library's by an ulp.)
+
         Parameters
         ----------
         inputs : array-like, shape (n_steps, n_inputs) or (n_steps, batch, n_inputs)
+            With a batch, rows of shape (n_inputs,) go to every instance.
 
         Returns
         -------
@@ -205,6 +272,19 @@ class Evaluator:
         a = np.asarray(inputs, dtype=float)
         if a.ndim == 1 and self._n_in == 0:
             a = a.reshape(len(a), 0)
+        if self.backend == "compiled" and self._engine.can_run:
+            n_in = self._n_in
+            if self.batch is None:
+                if a.ndim != 2 or a.shape[1] != n_in:
+                    raise BagelError(f"expected inputs of shape (n_steps, {n_in}) in the order "
+                                     f"{self.input_names}, got shape {a.shape}")
+                return self._engine.run(a)
+            if a.ndim == 2 and a.shape[1] == n_in:
+                a = np.broadcast_to(a[:, None, :], (a.shape[0], self.batch, n_in))
+            if a.ndim != 3 or a.shape[1:] != (self.batch, n_in):
+                raise BagelError(f"expected inputs of shape (n_steps, {self.batch}, {n_in}) or "
+                                 f"(n_steps, {n_in}), got shape {a.shape}")
+            return self._engine.run(a)
         shape = (self._n_out,) if self.batch is None else (self.batch, self._n_out)
         out = np.empty((len(a), *shape))
         for t in range(len(a)):
@@ -222,6 +302,16 @@ class Evaluator:
         if self.batch is not None and any(isinstance(r, np.ndarray) for r in rows):
             return np.stack([np.broadcast_to(r, (self.batch,)) for r in rows], axis=1)
         return np.array(rows, dtype=float)
+
+    def all_parameters(self) -> np.ndarray:
+        """Every parameter's current value (full :class:`bagel.ParameterView` order, whatever
+        the vector of :meth:`set_parameters`), shape (n,) or (batch, n)."""
+        if self.batch is None:
+            return np.array(self._table, dtype=float)
+        if not self._table:
+            return np.zeros((self.batch, 0))
+        return np.stack([np.broadcast_to(np.asarray(r, dtype=float), (self.batch,))
+                         for r in self._table], axis=1)
 
     def set_parameters(self, values) -> None:
         """Replace parameter values (the stored edge values are kept).
@@ -245,8 +335,7 @@ class Evaluator:
         elif self.batch is not None and v.shape == (self.batch, n):
             for row in v:
                 self._check(row)
-            cols = np.ascontiguousarray(v.T)
-            for i, col in zip(self._view_index, cols, strict=True):
+            for i, col in zip(self._view_index, _columns(v), strict=True):
                 self._table[i] = col
         else:
             expected = f"({n},)" if self.batch is None else f"({n},) or ({self.batch}, {n})"
@@ -261,6 +350,14 @@ class Evaluator:
                              f"its bounds [{self._view_lower[i]}, {self._view_upper[i]}]")
 
 
+def _columns(rows: np.ndarray) -> list:
+    """Columns of ``rows`` (shape (batch, n)): a float where every instance has the same bits
+    (so the generated code computes with a number, not an array), else shape (batch,)."""
+    cols = np.ascontiguousarray(rows.T)
+    same = (cols.view(np.int64) == cols.view(np.int64)[:, :1]).all(axis=1)
+    return [float(c[0]) if eq else c for c, eq in zip(cols, same.tolist(), strict=True)]
+
+
 class _ArrayAdapter:
     """Gives the interpreter the engine interface (inputs as list or (n_in, n) array)."""
 
@@ -273,6 +370,8 @@ class _ArrayAdapter:
         x = np.asarray(inputs, dtype=float).reshape(-1, self.n)
         out = self.interpreter.step(x)
         return out[:, 0].copy() if self.single else np.ascontiguousarray(out.T)
+
+    can_run = False
 
     def reset(self) -> None:
         self.interpreter.reset()

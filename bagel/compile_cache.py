@@ -1,0 +1,121 @@
+"""Compiled code shared by the evaluators of graphs with the same structure.
+
+Compiling a graph of a few hundred nodes (checking it, building its plan, generating and
+compiling code) takes far longer than a parameter change, and optimizers and evolution build
+many evaluators of graphs that differ only in their numbers. So the work that depends on
+the structure alone is kept per :func:`bagel.structure.structure_key` (a bounded,
+least-recently-used table per process): an evaluator of an already seen structure only reads
+its graph's numbers. The table holds no numbers, and a key captures everything the check,
+the plan and the code depend on, so sharing never changes a result.
+"""
+
+from __future__ import annotations
+
+import threading
+from collections import OrderedDict
+from collections.abc import Hashable
+
+import numpy as np
+
+from .model import Graph
+from .plan import Plan, build_plan
+from .structure import structure_key
+
+__all__ = ["Compiled", "compiled_for", "clear_cache", "CACHE_SIZE"]
+
+#: Structures kept per process.
+CACHE_SIZE = 64
+
+_LOCK = threading.Lock()
+_CACHE: OrderedDict[Hashable, Compiled] = OrderedDict()
+
+
+class Compiled:
+    """What a valid graph's structure compiles to; the programs are built on first use.
+
+    Attributes
+    ----------
+    plan : Plan
+    names : list of str
+        Names of every parameter (full :class:`bagel.ParameterView` order).
+    index : dict of str to int
+        Position of each name.
+    lower, upper : array, shape (n_params,)
+        Declared bounds of every parameter.
+    """
+
+    def __init__(self, graph: Graph) -> None:
+        from .parameters import ParameterView
+
+        view = ParameterView(graph)
+        self.plan: Plan = build_plan(graph)
+        self.names: list[str] = list(view.names)
+        self.index: dict[str, int] = {n: i for i, n in enumerate(self.names)}
+        self.lower: np.ndarray = view.lower.copy()
+        self.upper: np.ndarray = view.upper.copy()
+        self.has_extern = any(op.kind == "EXTERN" for op in self.plan.live_ops())
+        self._programs: dict[str, object] = {}
+        self._lock = threading.Lock()
+
+    def _get(self, kind: str, build):
+        with self._lock:
+            program = self._programs.get(kind)
+            if program is None:
+                program = self._programs[kind] = build(self.plan)
+            return program
+
+    def scalar(self):
+        """The :class:`bagel.codegen_scalar.ScalarCode`."""
+        from .codegen_scalar import ScalarCode
+
+        return self._get("scalar", ScalarCode)
+
+    def batch(self):
+        """The :class:`bagel.codegen_batch.BatchCode`."""
+        from .codegen_batch import BatchCode
+
+        return self._get("batch", BatchCode)
+
+    def sequence(self):
+        """The :class:`bagel.codegen_sequence.SequenceProgram` (graphs without externs)."""
+        from .codegen_sequence import SequenceProgram
+
+        return self._get("sequence", SequenceProgram)
+
+
+def compiled_for(graph: Graph) -> Compiled:
+    """The shared :class:`Compiled` of ``graph``'s structure (checking ``graph`` first).
+
+    A structure seen before is not checked again: only the numbers are (by
+    :func:`bagel.structure.parameter_table`, which the evaluator reads anyway). Graphs
+    with extern nodes are compiled each time.
+
+    Raises
+    ------
+    BagelError
+        If ``graph`` is not valid.
+    """
+    from .validate import validate
+
+    key = structure_key(graph)
+    if key is not None:
+        with _LOCK:
+            hit = _CACHE.get(key)
+            if hit is not None:
+                _CACHE.move_to_end(key)
+                return hit
+    validate(graph)
+    entry = Compiled(graph)
+    if key is not None:
+        with _LOCK:
+            entry = _CACHE.setdefault(key, entry)
+            _CACHE.move_to_end(key)
+            while len(_CACHE) > CACHE_SIZE:
+                _CACHE.popitem(last=False)
+    return entry
+
+
+def clear_cache() -> None:
+    """Forget every shared structure (for tests and memory)."""
+    with _LOCK:
+        _CACHE.clear()
