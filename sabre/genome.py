@@ -16,6 +16,7 @@ edges and nodes SABRE added itself (bounded by ``structure.weight_bounds`` and
 from __future__ import annotations
 
 import copy as _copy
+import dataclasses
 import math
 from typing import Any
 
@@ -186,7 +187,7 @@ class Genome:
         """An independent copy (graph, tables, fitness and metrics)."""
         new = Genome.__new__(Genome)
         new.__dict__.update(self.__dict__)
-        new.graph = self.graph.copy()
+        new.graph = _copy_sharing_children(self.graph, self._fixed_children())
         new.node_innovation = dict(self.node_innovation)
         new.edge_innovation = dict(self.edge_innovation)
         new.added_nodes = set(self.added_nodes)
@@ -201,6 +202,21 @@ class Genome:
             new_view.graph = new.graph
             new._cache["view"] = new_view
         return new
+
+    def _fixed_children(self) -> frozenset[str]:
+        """SUBGRAPH nodes whose child graph SABRE never edits (no declared parameter inside).
+
+        Operators edit only the top level, and the perturbation writes only declared
+        parameters, so such child graphs can be shared between copies.
+        """
+        found = self._cache.get("fixed_children")
+        if found is None:
+            inner = {name.split("/", 1)[0] for name in self.declared_view().names
+                     if "/" in name.split("->", 1)[0]}
+            found = self._cache["fixed_children"] = frozenset(
+                n.name for n in self.graph.nodes if n.subgraph is not None
+                and n.name not in inner)
+        return found
 
     @property
     def n_nodes(self) -> int:
@@ -340,6 +356,21 @@ class Genome:
         fit = self.fitness.values[0] if self.fitness.valid else math.nan
         return (f"Genome(uid={self.uid}, fitness={fit:.6g}, nodes={self.n_nodes}, "
                 f"edges={self.n_edges}, params={len(self.parameter_names())})")
+
+
+def _copy_sharing_children(graph: Graph, shared: frozenset[str]) -> Graph:
+    """Copy ``graph``, sharing the child graphs of the SUBGRAPH nodes named in ``shared``."""
+    nodes = []
+    for n in graph.nodes:
+        if n.name in shared:
+            nodes.append(dataclasses.replace(
+                n, inputs=[p.copy() for p in n.inputs], outputs=[p.copy() for p in n.outputs],
+                extern_parameters=dict(n.extern_parameters), extra=dict(n.extra)))
+        else:
+            nodes.append(n.copy())
+    return Graph(nodes, [e.copy() for e in graph.edges],
+                 {k: v.copy() for k, v in graph.parameters.items()},
+                 _copy.deepcopy(graph.extra), graph.source)
 
 
 def genome_graph(genome: Genome) -> Graph:
