@@ -18,6 +18,7 @@ from .model import Edge, Graph, InputPort, Node, OutputPort, ParameterSpec
 from .nodetypes import MERGE_TYPES, NODE_TYPES
 from .order import delay_edges, evaluation_order
 from .parameters import ParameterView
+from .structure import parameter_table, structure_key
 from .validate import validate
 
 __all__ = [
@@ -38,9 +39,11 @@ __all__ = [
     "evaluation_order",
     "flatten",
     "load_graph",
+    "parameter_table",
     "register_extern",
     "registered_externs",
     "save_graph",
+    "structure_key",
     "unregister_extern",
     "validate",
 ]

@@ -266,20 +266,20 @@ class BatchProgram:
         Number of instances.
     table : list of float or array, shape (batch,)
         Parameter table (full :class:`bagel.ParameterView` order).
-    code : BatchCode, optional
-        Compiled code of ``plan`` (compiled here if not given).
+    code : BatchCode or callable returning one, optional
+        Compiled code of ``plan`` (compiled here, on the first step, if not given).
     sequence : callable, optional
         Returns the :class:`bagel.codegen_sequence.SequenceProgram` of ``plan`` (for
         :meth:`run`; None when the graph has extern nodes).
     """
 
-    def __init__(self, plan: Plan, batch: int, table: list, code: BatchCode | None = None,
-                 sequence=None) -> None:
+    def __init__(self, plan: Plan, batch: int, table: list, code=None, sequence=None) -> None:
         self.plan = plan
         self.batch = batch
         ops = plan.live_ops()
-        code = BatchCode(plan) if code is None else code
-        self.source, self.extern_ops = code.source, code.extern_ops
+        # the step code is compiled (or fetched) on the first step: runs do not need it
+        self._code = code if callable(code) else (lambda: code) if code is not None else None
+        self.extern_ops = [k for k, op in enumerate(ops) if op.kind == "EXTERN"]
         n = batch
         self.V = np.zeros((plan.n_slots, n))
         self.U = np.zeros((plan.n_inputs, n))
@@ -293,9 +293,19 @@ class BatchProgram:
         self.externs = {k: ops[k].extern[0]({name: table[i] for name, i in
                                              self._extern_params[k].items()}, batch)
                         for k in self.extern_ops}
-        self._make = code.make
         self._sequence = sequence
         self.set_table(table, _init=True)
+
+    @property
+    def source(self) -> str:
+        """The generated step code."""
+        return self._compiled().source
+
+    def _compiled(self) -> BatchCode:
+        if self._code is None:
+            code = BatchCode(self.plan)
+            self._code = lambda: code
+        return self._code()
 
     @property
     def can_run(self) -> bool:
@@ -310,10 +320,12 @@ class BatchProgram:
         may differ from the C library's by an ulp).
         """
         program = self._sequence()
+        if self._prepared is None:
+            self._prepared = program.prepare(self._table)
         seqs = [np.ascontiguousarray(inputs[:, :, i].T) for i in range(inputs.shape[2])]
         slots = program.state_slots
         out, state = program.run(self._table, seqs, [self.V[s] for s in slots],
-                                 inputs.shape[0], self.batch)
+                                 inputs.shape[0], self.batch, self._prepared)
         for s, v in zip(slots, state, strict=True):
             self.V[s] = v
         if inputs.shape[0] and len(self.plan.outputs):
@@ -322,13 +334,17 @@ class BatchProgram:
 
     def set_table(self, table: list, _init: bool = False) -> None:
         self._table = list(table)
+        self._prepared = None  # the run's values computed from the table alone
         if not _init:
             for k, ext in self.externs.items():
                 ext.set_parameters({name: self._table[i]
                                     for name, i in self._extern_params[k].items()})
+        self._step = None  # built on the next step
+
+    def _build(self) -> None:
         with np.errstate(all="ignore"):
-            self._step = self._make(self._table, self.V, self.U, self.M, self.E, self.K,
-                                    self.externs)
+            self._step = self._compiled().make(self._table, self.V, self.U, self.M, self.E,
+                                               self.K, self.externs)
 
     def get_state(self) -> tuple:
         """Stored values and the extern objects (for pickling)."""
@@ -347,6 +363,8 @@ class BatchProgram:
     def step(self, inputs: np.ndarray) -> np.ndarray:
         """``inputs`` shape (n_inputs, batch) -> outputs shape (batch, n_outputs)."""
         np.copyto(self.U, inputs)
+        if self._step is None:
+            self._build()
         with np.errstate(all="ignore"):
             self._step()
         return self._out.T.copy()

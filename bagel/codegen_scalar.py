@@ -376,6 +376,7 @@ class ScalarProgram:
         self._extern_params = {k: ops[k].extern[1] for k in self.extern_ops}
         self._make = code.make
         self._sequence = sequence
+        self._prepared = None  # the run's values computed from the table alone
         self._table = [float(x) for x in table]
         self._build([0.0] * len(self.state_slots))
 
@@ -394,9 +395,11 @@ class ScalarProgram:
         """``inputs`` shape (n_steps, n_inputs) -> outputs shape (n_steps, n_outputs), as
         ``n_steps`` calls of :meth:`step` would give them (see :mod:`bagel.codegen_sequence`)."""
         program = self._sequence()
+        if self._prepared is None:
+            self._prepared = program.prepare(self._table)
         seqs = [inputs[None, :, i] for i in range(inputs.shape[1])]
         state = [np.array([v]) for v in self._get_state()]
-        out, state = program.run(self._table, seqs, state, inputs.shape[0], 1)
+        out, state = program.run(self._table, seqs, state, inputs.shape[0], 1, self._prepared)
         self._build([float(v[0]) for v in state])
         return out[0]
 
@@ -415,6 +418,7 @@ class ScalarProgram:
 
     def set_table(self, table: list) -> None:
         self._table = [float(x) for x in table]
+        self._prepared = None
         for k, ext in self.externs.items():
             ext.set_parameters({n: self._table[i] for n, i in self._extern_params[k].items()})
         self._build(self._get_state())

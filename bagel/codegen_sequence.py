@@ -22,6 +22,7 @@ that have them.
 
 from __future__ import annotations
 
+import ast
 import math
 
 import numpy as np
@@ -456,14 +457,51 @@ def generate_sequence_source(plan: Plan) -> str:
     src += [f"    p{i} = P[{i}]" for i in sorted(vec.params_used)]
     src += [f"    {line}" for line in vec.consts]
     src.append(f"    return [{', '.join(vec.const_names)}]")
-    src += ["def _run(K, P, T, U, S, n, N):", "    shape = (N, n)"]
-    src += [f"    p{i} = P[{i}]" for i in sorted(vec.params_used)]
+    body = [f"p{i} = P[{i}]" for i in sorted(vec.params_used)]
     if vec.const_names:
-        src.append(f"    {', '.join(vec.const_names)}, = K")
-    src += [f"    u{i} = U[{i}]" for i in range(plan.n_inputs)]
-    src += [f"    {line}" for line in vec.lines]
-    src.append(f"    return [{outs}], [{state}]")
+        body.append(f"{', '.join(vec.const_names)}, = K")
+    body += [f"u{i} = U[{i}]" for i in range(plan.n_inputs)]
+    body += vec.lines
+    body.append(f"return [{outs}], [{state}]")
+    src += ["def _run(K, P, T, U, S, n, N):", "    shape = (N, n)"]
+    src += [f"    {line}" for line in _free_early(body)]
     return "\n".join(src) + "\n"
+
+
+def _free_early(lines: list[str]) -> list[str]:
+    """``lines`` (a function body) with ``del`` statements after the last use of each name.
+
+    Every sequence is an array of a piece's length; without this, all of them would stay
+    alive until the function returns, far more memory than the CPU caches hold.
+    """
+    statements: list[list[str]] = []
+    for line in lines:
+        if line.startswith(" ") and statements:
+            statements[-1].append(line)
+        else:
+            statements.append([line])
+    last: dict[str, int] = {}
+    assigned: set[str] = set()
+    loops: set[str] = set()
+    for i, st in enumerate(statements):
+        tree = ast.parse("\n".join(st))
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Name):
+                last[node.id] = i
+                if isinstance(node.ctx, ast.Store):
+                    assigned.add(node.id)
+            elif isinstance(node, ast.For):
+                loops.add(node.target.id)  # type: ignore[attr-defined]
+    assigned -= loops
+    dead: dict[int, list[str]] = {}
+    for name in assigned:
+        dead.setdefault(last[name], []).append(name)
+    out: list[str] = []
+    for i, st in enumerate(statements):
+        out += st
+        if i in dead and not st[0].startswith("return"):
+            out.append(f"del {', '.join(sorted(dead[i]))}")
+    return out
 
 
 class SequenceProgram:
@@ -501,8 +539,15 @@ class SequenceProgram:
         self._run = namespace["_run"]
         self._constants = namespace["_constants"]
 
+    def prepare(self, table: list) -> tuple[list, list]:
+        """What a run computes from the parameters alone (pass it to :meth:`run` while the
+        table stays the same)."""
+        columns = [_col(x) for x in table]
+        with np.errstate(all="ignore"):
+            return columns, self._constants(columns)
+
     def run(self, table: list, inputs: list[np.ndarray], state: list[np.ndarray], n_steps: int,
-            n: int) -> tuple[np.ndarray, list[np.ndarray]]:
+            n: int, prepared: tuple[list, list] | None = None) -> tuple[np.ndarray, list[np.ndarray]]:
         """Outputs of ``n_steps`` steps of ``n`` instances.
 
         Long runs are computed in pieces of about :data:`PIECE_ELEMENTS` values per
@@ -518,6 +563,8 @@ class SequenceProgram:
             Stored values of :attr:`state_slots`.
         n_steps, n : int
             Steps and instances.
+        prepared : optional
+            :meth:`prepare` of ``table``.
 
         Returns
         -------
@@ -529,10 +576,9 @@ class SequenceProgram:
         state = [np.array(np.broadcast_to(s, (n,)), dtype=float) for s in state]
         if n_steps == 0:
             return out, state
-        columns = [_col(x) for x in table]
+        columns, constants = self.prepare(table) if prepared is None else prepared
         piece = max(1, min(n_steps, PIECE_ELEMENTS // n))
         with np.errstate(all="ignore"):
-            constants = self._constants(columns)
             for t0 in range(0, n_steps, piece):
                 t1 = min(n_steps, t0 + piece)
                 seqs, state = self._run(constants, columns, table,

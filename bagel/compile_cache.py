@@ -83,12 +83,21 @@ class Compiled:
         return self._get("sequence", SequenceProgram)
 
 
-def compiled_for(graph: Graph) -> Compiled:
+_UNKNOWN = object()
+
+
+def compiled_for(graph: Graph, key: Hashable | None = _UNKNOWN) -> Compiled:  # type: ignore[assignment]
     """The shared :class:`Compiled` of ``graph``'s structure (checking ``graph`` first).
 
     A structure seen before is not checked again: only the numbers are (by
     :func:`bagel.structure.parameter_table`, which the evaluator reads anyway). Graphs
     with extern nodes are compiled each time.
+
+    Parameters
+    ----------
+    graph : Graph
+    key : optional
+        ``structure_key(graph)``, if the caller has it.
 
     Raises
     ------
@@ -97,7 +106,8 @@ def compiled_for(graph: Graph) -> Compiled:
     """
     from .validate import validate
 
-    key = structure_key(graph)
+    if key is _UNKNOWN:
+        key = structure_key(graph)
     if key is not None:
         with _LOCK:
             hit = _CACHE.get(key)

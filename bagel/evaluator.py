@@ -65,6 +65,10 @@ class Evaluator:
 
     def __init__(self, graph: Graph, batch: int | None = None, backend: str = "compiled",
                  parameters: ParameterView | None = None) -> None:
+        self._setup(graph, batch, backend, parameters)
+
+    def _setup(self, graph: Graph, batch: int | None, backend: str,
+               parameters: ParameterView | None, key=None) -> None:
         from .compile_cache import compiled_for
 
         if backend not in BACKENDS:
@@ -72,7 +76,8 @@ class Evaluator:
                              f" (choose from {', '.join(BACKENDS)})")
         if batch is not None and (not isinstance(batch, int | np.integer) or batch < 1):
             raise BagelError(f"batch must be a positive integer or None, got {batch!r}")
-        shared = compiled_for(graph)  # checks the graph (once per structure)
+        # checks the graph (once per structure)
+        shared = compiled_for(graph) if key is None else compiled_for(graph, key)
         self.graph = graph.copy()
         self.batch = None if batch is None else int(batch)
         self.backend = backend
@@ -113,10 +118,11 @@ class Evaluator:
             return ScalarProgram(shared.plan, self._table, shared.scalar(), sequence)
         from .codegen_batch import BatchProgram
 
-        return BatchProgram(shared.plan, self.batch, self._table, shared.batch(), sequence)
+        return BatchProgram(shared.plan, self.batch, self._table, shared.batch, sequence)
 
     @classmethod
-    def stack(cls, items: Sequence[Graph | Evaluator], backend: str = "compiled") -> Evaluator:
+    def stack(cls, items: Sequence[Graph | Evaluator], backend: str = "compiled",
+              keys: Sequence | None = None) -> Evaluator:
         """One batched evaluator for graphs of the same structure, each with its own numbers.
 
         Instance ``i`` computes what ``items[i]`` computes alone: a graph's own weights,
@@ -129,6 +135,8 @@ class Evaluator:
             At least one; all with the same :func:`bagel.structure.structure_key` and no
             extern nodes.
         backend : {"compiled", "interpreter"}
+        keys : sequence, optional
+            Their :func:`bagel.structure.structure_key`, if the caller has them.
 
         Returns
         -------
@@ -143,13 +151,14 @@ class Evaluator:
         graphs = [it.graph if isinstance(it, Evaluator) else it for it in items]
         if not graphs:
             raise BagelError("stack needs at least one graph")
-        keys = [structure_key(g) for g in graphs]
+        keys = [structure_key(g) for g in graphs] if keys is None else list(keys)
         if keys[0] is None:
             raise BagelError("stack needs graphs without extern nodes (and with valid values)")
         for i, key in enumerate(keys):
             if key != keys[0]:
                 raise BagelError(f"stack: graph {i} does not have the structure of graph 0")
-        ev = cls(graphs[0], batch=len(graphs), backend=backend)
+        ev = cls.__new__(cls)
+        ev._setup(graphs[0], len(graphs), backend, None, keys[0])
         rows = np.stack([it.all_parameters() if isinstance(it, Evaluator) else parameter_table(it)
                          for it in items])
         ev._table = _columns(rows)

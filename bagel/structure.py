@@ -23,36 +23,36 @@ class _Unkeyable(Exception):
     """A value whose type validation would reject (no key: the caller validates)."""
 
 
-def _name(x) -> str:
-    if type(x) is not str:
-        raise _Unkeyable
-    return x
-
-
-def _index(x) -> int:
-    if type(x) is not int:
-        raise _Unkeyable
-    return x
-
-
 def _key(graph: Graph, active: list[int]) -> tuple:
     if id(graph) in active:
         raise _Unkeyable
     active.append(id(graph))
     nodes = []
+    strings = []  # every name and type, checked at once below
     for n in graph.nodes:
         if n.type == "EXTERN":
             raise _Unkeyable  # extern classes are looked up by name: never cached
-        child = None
-        if n.subgraph is not None:
-            child = _key(n.subgraph, active)
-        nodes.append((_index(n.id), _name(n.type), _name(n.name),
-                      tuple((_name(p.name), _name(p.merge)) for p in n.inputs),
-                      tuple(_name(p.name) for p in n.outputs), child))
-    edges = tuple((_index(e.from_id), _index(e.from_output), _index(e.to_id),
-                   _index(e.to_input), bool(e.ignore_for_sort)) for e in graph.edges)
-    declared = tuple(sorted((_name(k), _number(v.lower), _number(v.upper))
+        if type(n.id) is not int:
+            raise _Unkeyable
+        ins = tuple([(p.name, p.merge) for p in n.inputs])
+        outs = tuple([p.name for p in n.outputs])
+        strings.append(n.type)
+        strings.append(n.name)
+        strings.extend(outs)
+        for pair in ins:
+            strings.extend(pair)
+        child = None if n.subgraph is None else _key(n.subgraph, active)
+        nodes.append((n.id, n.type, n.name, ins, outs, child))
+    if not all(type(x) is str for x in strings):
+        raise _Unkeyable
+    edges = tuple([(e.from_id, e.from_output, e.to_id, e.to_input, bool(e.ignore_for_sort))
+                   for e in graph.edges])
+    if not all(type(x) is int for e in edges for x in e[:4]):
+        raise _Unkeyable
+    declared = tuple(sorted((k, _number(v.lower), _number(v.upper))
                             for k, v in graph.parameters.items()))
+    if not all(type(d[0]) is str for d in declared):
+        raise _Unkeyable
     active.pop()
     return tuple(nodes), edges, declared
 
@@ -76,22 +76,24 @@ def structure_key(graph: Graph) -> Hashable | None:
 
 
 def _number(x) -> float:
+    if type(x) is float:
+        return x
     if not isinstance(x, numbers.Real) or isinstance(x, bool):
         raise _Unkeyable
     return float(x)
 
 
-def _append(graph: Graph, out: list[float], skip_inputs: bool) -> None:
+def _append(graph: Graph, out: list, skip_inputs: bool) -> None:
     from .parameters import _extern_parameters
 
     for node in graph.nodes:
         if not (skip_inputs and node.type == "INPUT"):
             for port in node.inputs:
-                out.append(_number(port.bias))
-                out.append(_number(port.default))
+                out.append(port.bias)
+                out.append(port.default)
         if node.type == "EXTERN":
-            out.extend(_number(v) for v in _extern_parameters(node).values())
-    out.extend(_number(e.weight) for e in graph.edges)
+            out.extend(_extern_parameters(node).values())
+    out.extend([e.weight for e in graph.edges])
     for node in graph.nodes:
         if node.type == "SUBGRAPH" and node.subgraph is not None:
             _append(node.subgraph, out, skip_inputs=True)
@@ -117,9 +119,11 @@ def parameter_table(graph: Graph) -> np.ndarray:
     BagelError
         For a value that is not a number (the error of :func:`bagel.validate`).
     """
-    out: list[float] = []
+    out: list = []
+    _append(graph, out, skip_inputs=False)
     try:
-        _append(graph, out, skip_inputs=False)
+        if not all(type(x) is float for x in out):
+            out = [_number(x) for x in out]
     except _Unkeyable:
         from .validate import validate
 

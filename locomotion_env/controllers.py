@@ -13,6 +13,11 @@ Accepted controllers:
   actuator order or a dict of actuator name to value.
 
 Actuators that a controller does not drive hold the target 0.
+
+An open-loop BAGEL graph's targets are computed ahead, many control steps at once
+(``bagel.Evaluator.run``), for several graphs of one structure together
+(:func:`graph_sources`); the numbers are exactly those of stepping each graph alone, so a
+controller's fitness never depends on the path or on the graphs it is evaluated with.
 """
 
 from __future__ import annotations
@@ -27,7 +32,13 @@ from .errors import ControllerError, close_matches
 from .robot import RobotModel
 
 __all__ = ["OpenLoop", "BoundController", "bind_controller", "is_graph", "load_graph",
-           "targets_from", "ControlSource", "ArraySource", "population_sources"]
+           "targets_from", "ControlSource", "ArraySource", "population_sources", "graph_sources",
+           "GROWTH"]
+
+#: Each computation of an open-loop graph's targets covers this many times the steps
+#: computed before (the first covers what the simulation asks for, 1 s): a few calls per
+#: episode, and little computed in vain when an episode ends early.
+GROWTH = 4
 
 
 class OpenLoop:
@@ -192,44 +203,143 @@ class _FunctionSource(ControlSource):
         return out, valid, reason
 
 
-class _PopulationSource(ControlSource):
-    """One member of a batched graph evaluator; the batch is stepped once per chunk."""
+class _SequenceBlock:
+    """The targets of one or more open-loop graphs of one structure, computed together.
 
-    def __init__(self, shared: dict, index: int) -> None:
-        self.shared = shared
+    ``ev`` is a batched evaluator with one instance per graph (``ev.run`` of inputs of
+    shape (n_steps, size, n_in) gives outputs of shape (n_steps, size, n_out)). Steps are
+    computed in growing pieces (see :data:`GROWTH`), at most ``horizon`` in all.
+    """
+
+    def __init__(self, ev: Any, size: int, ctrl: _GraphController, dt: float,
+                 horizon: int | None) -> None:
+        self.ev = ev
+        self.size = size
+        self.out_idx = ctrl.out_idx
+        self.n_in = len(ctrl.in_idx)
+        self.uses_time = ctrl.uses_time
+        self.n_act = ctrl.robot.n_act
+        self.dt = dt
+        self.horizon = horizon
+        self.done = 0
+        self.data = np.zeros((size, 0, self.n_act))
+        self.error = ""  # why the steps from ``self.done`` on are not valid
+        ev.reset()
+
+    def ensure(self, end: int) -> None:
+        """Compute the targets of all steps before ``end`` (if the evaluation allows)."""
+        if self.error or self.done >= end:
+            return
+        n = max(end - self.done, GROWTH * self.done)
+        if self.horizon is not None:
+            n = max(end - self.done, min(n, self.horizon - self.done))
+        x = np.zeros((n, self.size, self.n_in))
+        if self.uses_time:
+            x[:] = ((self.done + np.arange(n)) * self.dt)[:, None, None]
+        block = np.zeros((self.size, self.done + n, self.n_act))
+        block[:, :self.done] = self.data
+        try:
+            y = np.asarray(self.ev.run(x), dtype=float).reshape(n, self.size, len(self.out_idx))
+        except Exception as exc:  # noqa: BLE001 - a controller fault fails the evaluation
+            self.error = f"raised {type(exc).__name__}: {exc} at t = {self.done * self.dt:.3f} s"
+            return
+        block[:, self.done:, self.out_idx] = y.transpose(1, 0, 2)
+        self.data = block
+        self.done += n
+
+    def source(self, index: int, name: str) -> ControlSource:
+        """The control source of graph ``index``."""
+        return _BlockSource(self, index, name)
+
+
+class _BlockSource(ControlSource):
+    """One graph's rows of a :class:`_SequenceBlock`."""
+
+    def __init__(self, block: _SequenceBlock, index: int, name: str) -> None:
+        self.block = block
         self.index = index
-        self.chunk = 0
+        self.name = name
+        self.k = 0
 
     def take(self, n: int) -> tuple[np.ndarray, int, str]:
-        sh = self.shared
-        if sh["chunk"] <= self.chunk:
-            ev, in_idx, out_idx, uses_time = sh["ev"], sh["in_idx"], sh["out_idx"], sh["uses_time"]
-            size = sh["size"]
-            x = np.zeros((n, size, len(in_idx)))
-            if uses_time:
-                x[:] = ((sh["k"] + np.arange(n)) * sh["dt"])[:, None, None]
-            block = np.zeros((size, n, sh["n_act"]))
-            try:
-                y = np.asarray(ev.run(x), dtype=float).reshape(n, size, len(out_idx))
-                block[:, :, out_idx] = y.transpose(1, 0, 2)
-                sh["error"] = ""
-            except Exception as exc:  # noqa: BLE001
-                sh["error"] = f"graph raised {type(exc).__name__}: {exc} at t = {sh['k'] * sh['dt']:.3f} s"
-            sh["block"] = block
-            sh["k"] += n
-            sh["chunk"] += 1
-        out = sh["block"][self.index]
-        self.chunk += 1
-        if sh["error"]:
-            return out, 0, sh["error"]
-        valid = _first_invalid(out)
-        reason = ""
-        if valid < n:
-            reason = f"invalid action (non-finite) at t = {(sh['k'] - n + valid) * sh['dt']:.3f} s"
+        b = self.block
+        b.ensure(self.k + n)
+        out = np.zeros((n, b.n_act))
+        rows = b.data[self.index, self.k:self.k + n]
+        out[:rows.shape[0]] = rows
+        valid = min(_first_invalid(rows), rows.shape[0])
+        if valid < n and b.error and valid == rows.shape[0]:
+            reason = f"{self.name} {b.error}"
+        elif valid < n:
+            reason = f"invalid action (non-finite) at t = {(self.k + valid) * b.dt:.3f} s"
+        else:
+            reason = ""
+        self.k += n
         return out, valid, reason
 
 
-def population_sources(graph: Any, robot: RobotModel, params: np.ndarray, dt: float) -> list[ControlSource]:
+def _stack_item(ctrl: _GraphController) -> tuple[Any, Any] | None:
+    """A bagel Graph or single-instance Evaluator that ``bagel.Evaluator.stack`` accepts
+    for this controller, and its structure key; None when the graph is to be stepped."""
+    import bagel
+
+    if ctrl.key is not None:
+        return ctrl.graph, ctrl.key
+    if _is_bagel_graph(ctrl.graph):
+        return None  # extern nodes
+    try:
+        item = ctrl.graph.compile()  # a wrapper holding a compiled evaluator
+    except Exception:  # noqa: BLE001 - not ours to judge: step it as before
+        return None
+    if not (isinstance(item, bagel.Evaluator) and item.batch is None):
+        return None
+    key = bagel.structure_key(item.graph)
+    return None if key is None else (item, key)
+
+
+def graph_sources(controllers: list[BoundController], dt: float,
+                  horizon: int | None = None) -> list[ControlSource]:
+    """Control sources of open-loop graph controllers, computed together per structure.
+
+    Graphs of one structure (``bagel.structure_key``) share one batched evaluator
+    (``bagel.Evaluator.stack``); each graph's targets are exactly those of stepping it alone.
+    Other open-loop controllers get their own :meth:`BoundController.source`.
+
+    Parameters
+    ----------
+    controllers : list of BoundController
+        Open-loop controllers bound to one robot.
+    dt : float
+        Control period (s).
+    horizon : int, optional
+        Control steps of an episode (nothing beyond it is computed).
+    """
+    import bagel
+
+    sources: list[ControlSource | None] = [None] * len(controllers)
+    groups: dict[Any, list[tuple[int, Any]]] = {}
+    for i, ctrl in enumerate(controllers):
+        found = _stack_item(ctrl) if isinstance(ctrl, _GraphController) and ctrl.open_loop else None
+        if found is None:
+            sources[i] = ctrl.source(dt, horizon)
+            continue
+        groups.setdefault(found[1], []).append((i, found[0]))
+    for key, members in groups.items():
+        try:
+            ev = bagel.Evaluator.stack([item for _, item in members], keys=[key] * len(members))
+        except Exception:  # noqa: BLE001 - a bad graph must not fail its companions
+            for i, _ in members:
+                sources[i] = _GraphSource(controllers[i], dt)  # type: ignore[arg-type]
+            continue
+        first = controllers[members[0][0]]
+        block = _SequenceBlock(ev, len(members), first, dt, horizon)  # type: ignore[arg-type]
+        for j, (i, _) in enumerate(members):
+            sources[i] = block.source(j, controllers[i].name)
+    return sources  # type: ignore[return-value]
+
+
+def population_sources(graph: Any, robot: RobotModel, params: np.ndarray, dt: float,
+                       horizon: int | None = None) -> list[ControlSource]:
     """Sources for a population of same-structure open-loop graphs (``params`` rows)."""
     probe = bind_controller(graph, robot)
     if not isinstance(probe, _GraphController) or not probe.open_loop:
@@ -237,11 +347,8 @@ def population_sources(graph: Any, robot: RobotModel, params: np.ndarray, dt: fl
     params = np.atleast_2d(np.asarray(params, dtype=float))
     ev = graph.compile(batch=params.shape[0])
     ev.set_parameters(params)
-    ev.reset()
-    shared = {"ev": ev, "in_idx": probe.in_idx, "out_idx": probe.out_idx, "uses_time": probe.uses_time,
-              "size": params.shape[0], "n_act": robot.n_act, "dt": dt, "k": 0, "chunk": 0,
-              "block": None, "error": ""}
-    return [_PopulationSource(shared, i) for i in range(params.shape[0])]
+    block = _SequenceBlock(ev, params.shape[0], probe, dt, horizon)
+    return [block.source(i, probe.name) for i in range(params.shape[0])]
 
 
 class BoundController:
@@ -265,8 +372,10 @@ class BoundController:
         """Targets, shape (n_act,), for the observation ``obs`` at ``time`` (s)."""
         raise NotImplementedError
 
-    def source(self, dt: float) -> ControlSource:
+    def source(self, dt: float, horizon: int | None = None) -> ControlSource:
         """A fresh open-loop control source with control period ``dt`` (s).
+
+        ``horizon`` (control steps of the episode, if known) bounds what is computed ahead.
 
         Raises
         ------
@@ -286,7 +395,7 @@ class BoundController:
         reason : str
             Why the sequence ends early; empty otherwise.
         """
-        controls, valid, reason = self.source(dt).take(n_steps)
+        controls, valid, reason = self.source(dt, n_steps).take(n_steps)
         return controls, valid, reason
 
 
@@ -320,8 +429,25 @@ class _GraphController(BoundController):
         self.out_idx = np.array([act_index[n] for n in outputs], dtype=np.intp)
         self.open_loop = set(inputs) <= {"time"}
         self.uses_time = "time" in inputs
-        self.ev = graph.compile()
+        self._ev = None
+        self.key = None  # bagel.structure_key of a BAGEL graph (None: not shareable)
+        if _is_bagel_graph(graph):
+            from bagel.compile_cache import compiled_for
+            from bagel.structure import parameter_table, structure_key
+
+            self.key = structure_key(graph)
+            compiled_for(graph, self.key)  # a bad graph is an error here; code comes later
+            parameter_table(graph)
+        else:
+            self._ev = graph.compile()
         self._targets = np.zeros(robot.n_act)
+
+    @property
+    def ev(self) -> Any:
+        """The graph's single-instance evaluator (compiled on first use)."""
+        if self._ev is None:
+            self._ev = self.graph.compile()
+        return self._ev
 
     def reset(self) -> None:
         self.ev.reset()
@@ -332,7 +458,9 @@ class _GraphController(BoundController):
         targets[self.out_idx] = y
         return targets
 
-    def source(self, dt: float) -> ControlSource:
+    def source(self, dt: float, horizon: int | None = None) -> ControlSource:
+        if self.open_loop and _stack_item(self) is not None:
+            return graph_sources([self], dt, horizon)[0]
         return _GraphSource(self, dt)
 
 
@@ -377,8 +505,16 @@ class _OpenLoopController(BoundController):
     def act(self, time: float, obs: np.ndarray) -> np.ndarray:
         return targets_from(self.ol.fn(np.array([time])), self.robot, self.name, n=1)[0]
 
-    def source(self, dt: float) -> ControlSource:
+    def source(self, dt: float, horizon: int | None = None) -> ControlSource:
         return _FunctionSource(self, dt)
+
+
+def _is_bagel_graph(obj: Any) -> bool:
+    try:
+        import bagel
+    except ImportError:  # pragma: no cover - bagel ships with pybolero
+        return False
+    return isinstance(obj, bagel.Graph)
 
 
 def bind_controller(controller: Any, robot: RobotModel) -> BoundController:

@@ -3,7 +3,9 @@
 Open-loop controllers (graphs without sensor inputs, :class:`~locomotion_env.OpenLoop`)
 are turned into control sequences and simulated with threaded ``mujoco.rollout``;
 closed-loop controllers are stepped. Both paths give the same fitness for the same
-controller. No exception escapes an evaluation once it has started: a diverging
+controller, and so do batches: the graphs of a batch that share a structure have their
+control sequences computed together (:func:`~locomotion_env.controllers.graph_sources`),
+with exactly the numbers each gets alone. No exception escapes an evaluation once it has started: a diverging
 simulation, an invalid action or a controller that raises gives a failed result with
 :data:`~locomotion_env.fitness.FAILURE_FITNESS`. Errors in setting up (a bad
 configuration or robot file, a graph output that names no actuator) are raised.
@@ -21,7 +23,14 @@ import numpy as np
 from bolero_core.evaluation import EvaluationResult
 
 from .config import EnvConfig, load_env_config
-from .controllers import BoundController, bind_controller, is_graph, load_graph, population_sources
+from .controllers import (
+    BoundController,
+    bind_controller,
+    graph_sources,
+    is_graph,
+    load_graph,
+    population_sources,
+)
 from .errors import ControllerError, LocomotionError
 from .fitness import EpisodeMetrics
 from .robot import RobotModel, load_robot
@@ -107,8 +116,9 @@ def run_episode(controller: Any, robot: RobotModel, seed: int | None = None, *,
     if path == "step" or (path == "auto" and not bound.open_loop):
         return _step_episode(bound, robot, seed, record_states)
     start = robot.start_state(seed)[None]
-    return _serial_runner(robot).run([bound.source(robot.config.control_period)], start,
-                                     record_states=record_states)[0]
+    cfg = robot.config
+    return _serial_runner(robot).run([bound.source(cfg.control_period, cfg.n_control_steps)],
+                                     start, record_states=record_states)[0]
 
 
 def evaluate(behavior_or_graph: Any, config: EnvConfig | Mapping | str | Path | None = None,
@@ -147,6 +157,24 @@ def evaluate(behavior_or_graph: Any, config: EnvConfig | Mapping | str | Path | 
     except Exception as exc:  # noqa: BLE001 - no exception escapes an evaluation
         metrics = failed_metrics(f"evaluation raised {type(exc).__name__}: {exc}")
     return metrics.fitness, metrics
+
+
+def _is_bagel_graph(obj: Any) -> bool:
+    import bagel
+
+    return isinstance(obj, bagel.Graph)
+
+
+def _with_parameters(graph: Any, params: np.ndarray) -> list:
+    """Copies of a BAGEL graph with the rows of ``params`` (every parameter, checked)."""
+    import bagel
+
+    out = []
+    for row in params:
+        g = graph.copy()
+        bagel.ParameterView(g).set(row)
+        out.append(g)
+    return out
 
 
 def _result(metrics: EpisodeMetrics) -> EvaluationResult:
@@ -210,24 +238,40 @@ class LocomotionTask:
         """Score controllers, results in input order.
 
         Open-loop candidates are simulated together with threaded ``mujoco.rollout``
-        (on the calling thread with ``serial=True``); closed-loop ones are stepped one
-        after another.
+        (on the calling thread with ``serial=True``), the control sequences of graphs of
+        one structure computed as one batch; closed-loop ones are stepped one after
+        another. A candidate's result does not depend on the others.
         """
         if len(candidates) != len(seeds):
             raise ValueError(f"got {len(candidates)} candidates but {len(seeds)} seeds")
         robot = self.robot
         cfg = robot.config
         results: list[EvaluationResult | None] = [None] * len(candidates)
-        batch = []
+        open_loop: list[tuple[int, BoundController, np.ndarray]] = []
         for i, (candidate, seed) in enumerate(zip(candidates, seeds, strict=True)):
             try:
                 bound = bind_controller(candidate, robot)
                 if bound.open_loop:
-                    batch.append((i, bound.source(cfg.control_period), robot.start_state(int(seed))))
+                    open_loop.append((i, bound, robot.start_state(int(seed))))
                 else:
                     results[i] = _result(_step_episode(bound, robot, int(seed)).metrics(robot))
             except Exception as exc:  # noqa: BLE001 - no exception escapes an evaluation
                 results[i] = _result(failed_metrics(f"{type(exc).__name__}: {exc}"))
+        batch = []
+        try:
+            sources = graph_sources([b for _, b, _ in open_loop], cfg.control_period,
+                                    cfg.n_control_steps)
+        except Exception:  # noqa: BLE001 - then one by one, so that a fault stays with its own
+            sources = []
+            for i, bound, _ in open_loop:
+                try:
+                    sources.append(bound.source(cfg.control_period, cfg.n_control_steps))
+                except Exception as exc:  # noqa: BLE001
+                    sources.append(None)
+                    results[i] = _result(failed_metrics(f"{type(exc).__name__}: {exc}"))
+        for (i, _, start), source in zip(open_loop, sources, strict=True):
+            if source is not None:
+                batch.append((i, source, start))
         if batch:
             self._run_open_loop(batch, results, serial)
         return results  # type: ignore[return-value]
@@ -248,8 +292,11 @@ class LocomotionTask:
                             seeds: Sequence[int]) -> list[EvaluationResult]:
         """Score a population of same-structure graphs given by one graph and parameter rows.
 
-        Uses ``graph.compile(batch=N)`` and ``ev.set_parameters(params)``: the graph is
-        stepped once per control step for the whole population.
+        An open-loop graph is compiled once, ``graph.compile(batch=N)`` with
+        ``ev.set_parameters(params)``, and its control sequences are computed for the whole
+        population at once; the results equal :meth:`evaluate_batch` of the individual
+        graphs. A closed-loop BAGEL graph is evaluated as the individual graphs; another
+        closed-loop graph type is stepped once per control step for the whole population.
 
         Parameters
         ----------
@@ -271,14 +318,14 @@ class LocomotionTask:
         cfg = robot.config
         probe = bind_controller(graph, robot)  # checks the names once
         if probe.open_loop:
-            try:
-                sources = population_sources(graph, robot, params, cfg.control_period)
-            except LocomotionError:
-                raise
+            sources = population_sources(graph, robot, params, cfg.control_period,
+                                         cfg.n_control_steps)
             batch = [(i, sources[i], robot.start_state(int(seeds[i]))) for i in range(n)]
             results: list[EvaluationResult | None] = [None] * n
             self._run_open_loop(batch, results)
             return results  # type: ignore[return-value]
+        if _is_bagel_graph(graph):
+            return self.evaluate_batch(_with_parameters(graph, params), seeds)
         ev = graph.compile(batch=n)
         ev.set_parameters(params)
         ev.reset()
