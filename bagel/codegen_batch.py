@@ -3,6 +3,8 @@
 Every value slot of the :class:`bagel.plan.Plan` is a row of one preallocated array of
 shape (n_slots, batch); a step is straight-line code calling one numpy ufunc per arithmetic
 operation with a preallocated ``out`` buffer, so no array is allocated inside a step.
+Operations whose value cannot change between steps (:mod:`bagel.dataflow`) are computed by
+the same ufuncs when the step function is built (after each parameter change).
 Delays need no copies: a slot read before its writer runs still holds the previous step's
 row. Parameters are closure variables holding either a float (shared by all instances) or
 an array of shape (batch,) (one value per instance), so the same code serves both.
@@ -13,6 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .dataflow import analyse
 from .nodetypes import EPSILON, SIGMOID_SLOPE
 from .plan import OpPlan, Plan, PortPlan
 
@@ -39,7 +42,10 @@ class _Gen:
     def __init__(self, plan: Plan, ops: list[OpPlan]) -> None:
         self.plan = plan
         self.ops = ops
+        self.flow = analyse(ops)
+        self.current = -1  # the operation being generated
         self.lines: list[str] = []
+        self.folded: list[str] = []  # factory lines: the constant operations
         self.consts: list[str] = []  # factory lines: values of ports without edges
         self.params_used: set[int] = set()
         self.max_edges = max((len(p.edges) + (p.external is not None)
@@ -53,8 +59,16 @@ class _Gen:
         out: list[tuple[str, str | None]] = []
         if port.external is not None:
             out.append((f"u{port.external}", None))
-        out += [(f"v{s}", self.p(w)) for s, w in port.edges]
+        out += [(self.value(s), self.p(w)) for s, w in port.edges]
         return out
+
+    def value(self, slot: int) -> str:
+        """The row holding ``slot``'s value for the current operation (``q<slot>``: the
+        value of a constant operation, computed in the factory)."""
+        constant = self.flow.constant[self.flow.writer[slot]]
+        if constant and slot not in self.flow.delayed[self.current]:
+            return f"q{slot}"
+        return f"v{slot}"
 
     def term(self, value: str, weight: str | None, into: str) -> str:
         """Emit ``into = value * weight``; return the name holding the product."""
@@ -152,10 +166,12 @@ class _Gen:
         else:
             raise ValueError(f"unknown merge {kind!r}")
 
-    def op(self, k: int, op: OpPlan) -> None:
+    def op(self, k: int, op: OpPlan, out: str | None = None) -> None:
+        """Emit operation ``k``, its output into row ``out`` (default ``v<slot>``)."""
         L = self.lines
+        self.current = k
         if op.kind in _PASS:
-            out = f"v{op.outs[0]}"
+            out = out or f"v{op.outs[0]}"
             const = self.constant(op.ports[0])
             if const is not None:
                 L.append(f"_copy({out}, {const})")
@@ -180,7 +196,7 @@ class _Gen:
             else:
                 L.append(call)
             return
-        out = f"v{op.outs[0]}"
+        out = out or f"v{op.outs[0]}"
         a = args
         if op.kind == "DIVIDE":
             L.append(f"_div(1.0, {a[0]}, {out})")
@@ -208,7 +224,18 @@ class _Gen:
 
     def body(self) -> list[str]:
         for k, op in enumerate(self.ops):
-            self.op(k, op)
+            if not self.flow.constant[k]:
+                self.op(k, op)
+                continue
+            # once per parameter change; the row itself is written only where it is read
+            # with a delay (it must hold 0 until the first step) or is a graph output
+            slot = op.outs[0]
+            step_lines, self.lines = self.lines, self.folded
+            self.lines.append(f"q{slot} = V[{slot}].copy()")
+            self.op(k, op, f"q{slot}")
+            self.lines = step_lines
+            if slot in self.flow.state or op.top_output:
+                self.lines.append(f"_copy(v{slot}, q{slot})")
         return self.lines
 
 
@@ -228,6 +255,7 @@ def generate_batch_source(plan: Plan) -> tuple[str, list[int]]:
     src += ["    k0 = K[0]"]
     externs = [k for k, op in enumerate(ops) if op.kind == "EXTERN"]
     src += [f"    x{k} = X[{k}]" for k in externs]
+    src += [f"    {line}" for line in g.folded]
     src.append("    def step():")
     src.extend(f"        {line}" for line in lines or ["pass"])
     src.append("    return step")
