@@ -171,7 +171,7 @@ class _VectorGen:
 
     def p(self, index: int) -> str:
         self.params_used.add(index)
-        return f"p{index}"
+        return f"P[{index}]"  # most parameters are read once: no local name for them
 
     def constant(self, name: str, expr: str) -> str:
         """Compute ``name = expr`` once per run; return ``name``."""
@@ -295,6 +295,8 @@ class _VectorGen:
             self.constant(name, self.function(op.kind, a))
         elif self._as_select(k, op, name):
             return
+        elif len(op.ports) == 1 and not self.port_constant(k, op.ports[0]):
+            self.into.append(f"{name} = {self.function(op.kind, [f'({self.merge(k, op.ports[0])})'])}")
         else:
             a = self.args(k, op.ports)
             self.into.append(f"{name} = {self.function(op.kind, a)}")
@@ -454,22 +456,23 @@ def generate_sequence_source(plan: Plan) -> str:
     outs = ", ".join(f"_full({vec.sequence(s)}, shape)" for s in plan.outputs)
     state = ", ".join(final[s] for s in flow.state)
     src = ["def _constants(P):"]
-    src += [f"    p{i} = P[{i}]" for i in sorted(vec.params_used)]
     src += [f"    {line}" for line in vec.consts]
     src.append(f"    return [{', '.join(vec.const_names)}]")
-    body = [f"p{i} = P[{i}]" for i in sorted(vec.params_used)]
+    body = []
     if vec.const_names:
         body.append(f"{', '.join(vec.const_names)}, = K")
     body += [f"u{i} = U[{i}]" for i in range(plan.n_inputs)]
     body += vec.lines
     body.append(f"return [{outs}], [{state}]")
+    small = set(vec.const_names)
     src += ["def _run(K, P, T, U, S, n, N):", "    shape = (N, n)"]
-    src += [f"    {line}" for line in _free_early(body)]
+    src += [f"    {line}" for line in _free_early(body, keep=small)]
     return "\n".join(src) + "\n"
 
 
-def _free_early(lines: list[str]) -> list[str]:
-    """``lines`` (a function body) with ``del`` statements after the last use of each name.
+def _free_early(lines: list[str], keep: set[str]) -> list[str]:
+    """``lines`` (a function body) with ``del`` statements after the last use of each name
+    but those in ``keep`` (parameters and constants: small).
 
     Every sequence is an array of a piece's length; without this, all of them would stay
     alive until the function returns, far more memory than the CPU caches hold.
@@ -492,7 +495,7 @@ def _free_early(lines: list[str]) -> list[str]:
                     assigned.add(node.id)
             elif isinstance(node, ast.For):
                 loops.add(node.target.id)  # type: ignore[attr-defined]
-    assigned -= loops
+    assigned -= loops | keep
     dead: dict[int, list[str]] = {}
     for name in assigned:
         dead.setdefault(last[name], []).append(name)

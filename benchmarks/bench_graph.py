@@ -10,6 +10,10 @@ Per node means per *function* node (the chain's 1000; for a graph with sub-graph
 function and extern nodes of all sub-graph instances). For a batch the figure is per node per
 instance-step: the time of one step divided by nodes times instances.
 
+The "run" rows time ``Evaluator.run`` over the same inputs: all steps at once (the compiled
+back-end computes every node outside a recurrent block for the whole sequence in one numpy
+expression), with exactly the numbers of single-instance stepping.
+
 Run::
 
     python benchmarks/bench_graph.py [--steps 100] [--repeat 3]
@@ -92,6 +96,19 @@ def time_steps(evaluator: bagel.Evaluator, inputs: np.ndarray, repeat: int) -> t
     return best, np.asarray(last)
 
 
+def time_run(evaluator: bagel.Evaluator, inputs: np.ndarray, repeat: int) -> tuple[float, np.ndarray]:
+    """Best wall time of one ``evaluator.run(inputs)`` from reset, and its last outputs."""
+    evaluator.run(inputs[: max(1, len(inputs) // 10)])  # warm-up (compiles the run code)
+    best = float("inf")
+    out = None
+    for _ in range(repeat):
+        evaluator.reset()
+        start = time.perf_counter()
+        out = evaluator.run(inputs)
+        best = min(best, time.perf_counter() - start)
+    return best, np.asarray(out)[-1]
+
+
 def bench_workload(name: str, graph: bagel.Graph, steps: int, repeat: int,
                    targets: bool) -> list[Result]:
     """Time the interpreter, the compiled evaluator and the batched ones on ``graph``."""
@@ -99,25 +116,29 @@ def bench_workload(name: str, graph: bagel.Graph, steps: int, repeat: int,
     n_in = len(graph.input_names)
     nodes = function_nodes(graph)
     single = rng.uniform(-1.0, 1.0, (steps, n_in))
-    configs = [("interpreter", None), ("compiled", None)] + [("compiled", b) for b in BATCHES]
+    configs = [("interpreter", None, False), ("compiled", None, False)]
+    configs += [("compiled", b, False) for b in BATCHES]
+    configs += [("compiled", None, True)] + [("compiled", b, True) for b in BATCHES]
     results = []
     reference = None
-    for backend, batch in configs:
+    for backend, batch, run in configs:
         evaluator = graph.compile(batch=batch, backend=backend)
         n = 1 if batch is None else batch
         # every instance of a batch gets the single-instance inputs, so outputs are comparable
         inputs = single if batch is None else np.repeat(single[:, None, :], batch, axis=1)
-        seconds, last = time_steps(evaluator, inputs, repeat)
+        seconds, last = (time_run if run else time_steps)(evaluator, inputs, repeat)
         last = last.reshape(n, -1)
         if reference is None:
             reference = last[0]
         diff = float(np.max(np.abs(last - reference), initial=0.0))
         target = None
-        if targets and backend == "compiled":
+        if targets and backend == "compiled" and not run:
             target = TARGET_COMPILED_NS if batch is None else TARGET_BATCHED_NS
-        results.append(Result(name, backend if batch is None else f"batched {batch}", n,
-                              seconds / steps / nodes / n * 1e9, seconds / steps * 1e6, diff,
-                              target))
+        label = backend if batch is None else f"batched {batch}"
+        if run:
+            label = "compiled run" if batch is None else f"run {batch}"
+        results.append(Result(name, label, n, seconds / steps / nodes / n * 1e9,
+                              seconds / steps * 1e6, diff, target))
     return results
 
 
