@@ -23,8 +23,8 @@ from .structure import structure_key
 
 __all__ = ["Compiled", "compiled_for", "clear_cache", "CACHE_SIZE"]
 
-#: Structures kept per process.
-CACHE_SIZE = 64
+#: Structures kept per process (a few MB each for a graph of a few hundred nodes).
+CACHE_SIZE = 32
 
 _LOCK = threading.Lock()
 _CACHE: OrderedDict[Hashable, Compiled] = OrderedDict()

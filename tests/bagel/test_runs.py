@@ -183,6 +183,18 @@ def test_a_shared_structure_is_checked_once_but_numbers_always(monkeypatch):
         broken.compile()
 
 
+def test_the_shared_table_is_bounded():
+    import bagel.compile_cache as cache
+
+    clear_cache()
+    for k in range(cache.CACHE_SIZE + 3):
+        g = bagel.Graph()
+        x = g.add_node("INPUT", f"x{k}")  # another name: another structure
+        g.add_edge(x.id, 0, g.add_node("OUTPUT", "y").id, 0)
+        assert g.compile().step([2.0])[0] == 2.0
+    assert len(cache._CACHE) == cache.CACHE_SIZE
+
+
 def test_stack_errors_and_evaluator_items():
     graph = bagel.load_graph(CPG)
     with pytest.raises(bagel.BagelError, match="at least one"):
