@@ -4,9 +4,10 @@ Rows: raw MuJoCo physics of one episode (no controller, one core); the default
 controller ``graphs/easy4_cpg.yml`` evaluated in process (one core, then one
 batch on threaded ``mujoco.rollout``); a local pool of 1 and 2 worker processes;
 a 2-worker Dask LocalCluster. Each back-end evaluates the same ``--evaluations``
-episodes (30 s of simulated time each) ``--repeats`` times, interleaved with the
-others (the machine is shared and noisy), and its best run counts. Every
-back-end must return the same fitness values.
+episodes (30 s of simulated time each, fresh copies of the graph as evolution
+would give) ``--repeats`` times, interleaved with the others (the machine is
+shared and noisy), and its best run counts. Every back-end must return the same
+fitness values.
 
 Derived figures: parallel efficiency (2 pool workers against 1, target >= 0.9),
 how much slower Dask is than the 2-worker pool (target <= 2 %), Dask's overhead
@@ -24,6 +25,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import pickle
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -174,8 +176,11 @@ def main() -> None:
         for repeat in range(args.repeats):
             order = backends if repeat % 2 == 0 else backends[::-1]
             for row, evaluator in order:
+                # Fresh graph objects, as evolution gives: nothing cached on one object
+                # favours the in-process rows (the workers get unpickled copies anyway).
+                batch = [pickle.loads(pickle.dumps(c)) for c in candidates]
                 cpu, start = our_cpu_seconds(), time.perf_counter()
-                results = evaluator.map(candidates, seeds)
+                results = evaluator.map(batch, seeds)
                 row.seconds = min(row.seconds, time.perf_counter() - start)
                 row.cpu = min(row.cpu, our_cpu_seconds() - cpu)
                 row.fitness = tuple(r.fitness for r in results)

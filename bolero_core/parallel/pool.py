@@ -18,7 +18,8 @@ import os
 import pickle
 import signal
 import time
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
 from multiprocessing.connection import Connection, wait
 from typing import Any
 
@@ -39,6 +40,23 @@ __all__ = ["ProcessPoolEvaluator", "default_start_method"]
 
 # Give up when this many worker processes in a row die before loading the task.
 _MAX_START_FAILURES = 3
+
+# One process per core already: BLAS/OpenMP thread pools in each worker would only compete
+# (Dask's nanny sets the same). Set where a worker starts, unless the user chose a value.
+_WORKER_ENVIRONMENT = {"OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1",
+                       "MKL_NUM_THREADS": "1", THREADS_VARIABLE: "1"}
+
+
+@contextmanager
+def _worker_environment() -> Iterator[None]:
+    """Environment of worker processes started inside (a forkserver keeps the one it got)."""
+    added = {k: v for k, v in _WORKER_ENVIRONMENT.items() if k not in os.environ}
+    os.environ.update(added)
+    try:
+        yield
+    finally:
+        for key in added:
+            os.environ.pop(key, None)
 
 
 def default_start_method() -> str:
@@ -193,9 +211,12 @@ class ProcessPoolEvaluator(Evaluator):
         return [w.pid for w in self._workers if w.pid is not None]
 
     def _fill(self) -> None:
-        while len(self._workers) < self.n_workers:
-            self._workers.append(_Worker(self._ctx, self._task_bytes, self.failure_fitness))
-            self.stats.worker_starts += 1
+        if len(self._workers) >= self.n_workers:
+            return
+        with _worker_environment():
+            while len(self._workers) < self.n_workers:
+                self._workers.append(_Worker(self._ctx, self._task_bytes, self.failure_fitness))
+                self.stats.worker_starts += 1
 
     def _replace(self, worker: _Worker, refill: bool = True) -> None:
         worker.kill()

@@ -172,3 +172,15 @@ def test_an_interrupted_batch_leaves_no_stale_results(tmp_path):
         results = ev.map([4.0, 5.0], [4, 5])
         assert fitnesses(results) == expected([4.0, 5.0], [4, 5])
         assert not hung_pids & set(ev.worker_pids())
+
+
+def test_workers_keep_blas_to_one_thread_unless_told(monkeypatch):
+    psutil = pytest.importorskip("psutil")
+    monkeypatch.delenv("OPENBLAS_NUM_THREADS", raising=False)
+    monkeypatch.setenv("OMP_NUM_THREADS", "3")
+    with ProcessPoolEvaluator(QuadraticTask(), n_workers=1, start_method="spawn") as ev:
+        (pid,) = ev.worker_pids()
+        environ = psutil.Process(pid).environ()
+    assert environ["OPENBLAS_NUM_THREADS"] == "1" and environ["BOLERO_EVAL_THREADS"] == "1"
+    assert environ["OMP_NUM_THREADS"] == "3"  # the user's choice stands
+    assert "OPENBLAS_NUM_THREADS" not in os.environ  # the parent's environment is restored
