@@ -327,7 +327,8 @@ class ProcessPoolEvaluator(Evaluator):
                 self.close()
                 raise ParallelError(
                     f"{_MAX_START_FAILURES} worker processes in a row died before loading the "
-                    f"task (last exit code {code})"
+                    f"task (last exit code {code}); a worker re-imports the main script, so it "
+                    "needs an `if __name__ == '__main__':` guard and a file (not stdin)"
                 )
         if job is not None and ledger is not None:
             reason = f"signal {-code}" if code is not None and code < 0 else f"exit code {code}"
