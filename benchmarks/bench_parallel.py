@@ -9,12 +9,13 @@ would give) ``--repeats`` times, interleaved with the others (the machine is
 shared and noisy), and its best run counts. Every back-end must return the same
 fitness values.
 
-Derived figures: parallel efficiency (2 pool workers against 1, target >= 0.9),
-how much slower Dask is than the 2-worker pool (target <= 2 %), Dask's overhead
-per evaluation (the extra worker time per evaluation, and the cost of an empty
-evaluation), start-up times, and the resident memory of the main process and
-the workers over a long run of small generations of an empty task (it must
-stay flat).
+Derived figures: parallel efficiency (2 pool workers against 1, target >= 0.9;
+also from CPU time, which a busy shared machine hardly changes, though it misses
+idle workers), how much slower Dask is than the 2-worker pool (target <= 2 %),
+Dask's overhead per evaluation (the extra worker time per evaluation, and the
+cost of an empty evaluation), start-up times, and the resident memory of the
+main process and the workers over a long run of small generations of an empty
+task (it must stay flat).
 
 Run::
 
@@ -218,6 +219,9 @@ def main() -> None:
         summary.add_column("target", justify="right")
         summary.add_row("parallel efficiency, 2 pool workers vs 1", f"{efficiency:.3f}",
                         f">= {TARGET_EFFICIENCY}")
+        cpu_efficiency = (backends[2][0].cpu / backends[3][0].cpu)
+        summary.add_row("  the same from CPU time (1 worker's CPU/eval over 2 workers')",
+                        f"{cpu_efficiency:.3f}", "(load-robust)")
         summary.add_row("Dask slower than the 2-worker pool by", f"{slowdown * 100:+.2f} %",
                         f"<= {TARGET_DASK_SLOWDOWN * 100:.0f} %")
         summary.add_row("Dask extra worker time per evaluation (wall)", f"{extra_ms:+.1f} ms", "")
