@@ -4,7 +4,7 @@ nodes:
   name: phase
   subgraph_name: phase_generator.yml
   inputs:
-  - {idx: 0, name: frequency, type: SUM, bias: 0.5, default: 0.0}
+  - {idx: 0, name: frequency, type: SUM, bias: 0.7142857142857143, default: 0.0}
   - {idx: 1, name: dt, type: SUM, bias: 0.01, default: 0.0}
   outputs:
   - {idx: 0, name: phase}
@@ -15,7 +15,7 @@ nodes:
   inputs:
   - {idx: 0, name: phase, type: SUM, bias: 0.0, default: 0.0}
   - {idx: 1, name: offset, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 2, name: duty, type: SUM, bias: 0.55, default: 0.0}
+  - {idx: 2, name: duty, type: SUM, bias: 0.489, default: 0.0}
   outputs:
   - {idx: 0, name: pulse}
   - {idx: 1, name: leg_phase}
@@ -37,7 +37,7 @@ nodes:
   inputs:
   - {idx: 0, name: phase, type: SUM, bias: 0.0, default: 0.0}
   - {idx: 1, name: offset, type: SUM, bias: 0.5, default: 0.0}
-  - {idx: 2, name: duty, type: SUM, bias: 0.55, default: 0.0}
+  - {idx: 2, name: duty, type: SUM, bias: 0.489, default: 0.0}
   outputs:
   - {idx: 0, name: pulse}
   - {idx: 1, name: leg_phase}
@@ -59,7 +59,7 @@ nodes:
   inputs:
   - {idx: 0, name: phase, type: SUM, bias: 0.0, default: 0.0}
   - {idx: 1, name: offset, type: SUM, bias: 0.5, default: 0.0}
-  - {idx: 2, name: duty, type: SUM, bias: 0.55, default: 0.0}
+  - {idx: 2, name: duty, type: SUM, bias: 0.489, default: 0.0}
   outputs:
   - {idx: 0, name: pulse}
   - {idx: 1, name: leg_phase}
@@ -81,7 +81,7 @@ nodes:
   inputs:
   - {idx: 0, name: phase, type: SUM, bias: 0.0, default: 0.0}
   - {idx: 1, name: offset, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 2, name: duty, type: SUM, bias: 0.55, default: 0.0}
+  - {idx: 2, name: duty, type: SUM, bias: 0.489, default: 0.0}
   outputs:
   - {idx: 0, name: pulse}
   - {idx: 1, name: leg_phase}
@@ -150,10 +150,10 @@ nodes:
   subgraph_name: gaussian_kernel.yml
   inputs:
   - {idx: 0, name: phase, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 1, name: amplitude, type: SUM, bias: 0.27, default: 0.0}
+  - {idx: 1, name: amplitude, type: SUM, bias: 0.264, default: 0.0}
   - {idx: 2, name: center, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 3, name: width_left, type: SUM, bias: 0.14, default: 0.0}
-  - {idx: 4, name: width_right, type: SUM, bias: 0.14, default: 0.0}
+  - {idx: 3, name: width_left, type: SUM, bias: 0.12, default: 0.0}
+  - {idx: 4, name: width_right, type: SUM, bias: 0.12, default: 0.0}
   outputs:
   - {idx: 0, name: value}
 - id: 15
@@ -162,10 +162,10 @@ nodes:
   subgraph_name: gaussian_kernel.yml
   inputs:
   - {idx: 0, name: phase, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 1, name: amplitude, type: SUM, bias: -0.27, default: 0.0}
-  - {idx: 2, name: center, type: SUM, bias: 0.5, default: 0.0}
-  - {idx: 3, name: width_left, type: SUM, bias: 0.14, default: 0.0}
-  - {idx: 4, name: width_right, type: SUM, bias: 0.14, default: 0.0}
+  - {idx: 1, name: amplitude, type: SUM, bias: -0.268, default: 0.0}
+  - {idx: 2, name: center, type: SUM, bias: 0.522, default: 0.0}
+  - {idx: 3, name: width_left, type: SUM, bias: 0.13, default: 0.0}
+  - {idx: 4, name: width_right, type: SUM, bias: 0.13, default: 0.0}
   outputs:
   - {idx: 0, name: value}
 - id: 16
@@ -174,10 +174,10 @@ nodes:
   subgraph_name: gaussian_kernel.yml
   inputs:
   - {idx: 0, name: phase, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 1, name: amplitude, type: SUM, bias: 0.28, default: 0.0}
-  - {idx: 2, name: center, type: SUM, bias: 0.6, default: 0.0}
-  - {idx: 3, name: width_left, type: SUM, bias: 0.11, default: 0.0}
-  - {idx: 4, name: width_right, type: SUM, bias: 0.11, default: 0.0}
+  - {idx: 1, name: amplitude, type: SUM, bias: 0.248, default: 0.0}
+  - {idx: 2, name: center, type: SUM, bias: 0.686, default: 0.0}
+  - {idx: 3, name: width_left, type: SUM, bias: 0.129, default: 0.0}
+  - {idx: 4, name: width_right, type: SUM, bias: 0.129, default: 0.0}
   outputs:
   - {idx: 0, name: value}
 - id: 17
@@ -186,10 +186,10 @@ nodes:
   subgraph_name: gaussian_kernel.yml
   inputs:
   - {idx: 0, name: phase, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 1, name: amplitude, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 2, name: center, type: SUM, bias: 0.25, default: 0.0}
-  - {idx: 3, name: width_left, type: SUM, bias: 0.1, default: 0.0}
-  - {idx: 4, name: width_right, type: SUM, bias: 0.1, default: 0.0}
+  - {idx: 1, name: amplitude, type: SUM, bias: -0.118, default: 0.0}
+  - {idx: 2, name: center, type: SUM, bias: 0.335, default: 0.0}
+  - {idx: 3, name: width_left, type: SUM, bias: 0.085, default: 0.0}
+  - {idx: 4, name: width_right, type: SUM, bias: 0.085, default: 0.0}
   outputs:
   - {idx: 0, name: value}
 - id: 18
@@ -246,10 +246,10 @@ nodes:
   subgraph_name: gaussian_kernel.yml
   inputs:
   - {idx: 0, name: phase, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 1, name: amplitude, type: SUM, bias: 0.27, default: 0.0}
+  - {idx: 1, name: amplitude, type: SUM, bias: 0.264, default: 0.0}
   - {idx: 2, name: center, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 3, name: width_left, type: SUM, bias: 0.14, default: 0.0}
-  - {idx: 4, name: width_right, type: SUM, bias: 0.14, default: 0.0}
+  - {idx: 3, name: width_left, type: SUM, bias: 0.12, default: 0.0}
+  - {idx: 4, name: width_right, type: SUM, bias: 0.12, default: 0.0}
   outputs:
   - {idx: 0, name: value}
 - id: 23
@@ -258,10 +258,10 @@ nodes:
   subgraph_name: gaussian_kernel.yml
   inputs:
   - {idx: 0, name: phase, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 1, name: amplitude, type: SUM, bias: -0.27, default: 0.0}
-  - {idx: 2, name: center, type: SUM, bias: 0.5, default: 0.0}
-  - {idx: 3, name: width_left, type: SUM, bias: 0.14, default: 0.0}
-  - {idx: 4, name: width_right, type: SUM, bias: 0.14, default: 0.0}
+  - {idx: 1, name: amplitude, type: SUM, bias: -0.268, default: 0.0}
+  - {idx: 2, name: center, type: SUM, bias: 0.522, default: 0.0}
+  - {idx: 3, name: width_left, type: SUM, bias: 0.13, default: 0.0}
+  - {idx: 4, name: width_right, type: SUM, bias: 0.13, default: 0.0}
   outputs:
   - {idx: 0, name: value}
 - id: 24
@@ -270,10 +270,10 @@ nodes:
   subgraph_name: gaussian_kernel.yml
   inputs:
   - {idx: 0, name: phase, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 1, name: amplitude, type: SUM, bias: 0.28, default: 0.0}
-  - {idx: 2, name: center, type: SUM, bias: 0.6, default: 0.0}
-  - {idx: 3, name: width_left, type: SUM, bias: 0.11, default: 0.0}
-  - {idx: 4, name: width_right, type: SUM, bias: 0.11, default: 0.0}
+  - {idx: 1, name: amplitude, type: SUM, bias: 0.248, default: 0.0}
+  - {idx: 2, name: center, type: SUM, bias: 0.686, default: 0.0}
+  - {idx: 3, name: width_left, type: SUM, bias: 0.129, default: 0.0}
+  - {idx: 4, name: width_right, type: SUM, bias: 0.129, default: 0.0}
   outputs:
   - {idx: 0, name: value}
 - id: 25
@@ -282,10 +282,10 @@ nodes:
   subgraph_name: gaussian_kernel.yml
   inputs:
   - {idx: 0, name: phase, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 1, name: amplitude, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 2, name: center, type: SUM, bias: 0.25, default: 0.0}
-  - {idx: 3, name: width_left, type: SUM, bias: 0.1, default: 0.0}
-  - {idx: 4, name: width_right, type: SUM, bias: 0.1, default: 0.0}
+  - {idx: 1, name: amplitude, type: SUM, bias: -0.118, default: 0.0}
+  - {idx: 2, name: center, type: SUM, bias: 0.335, default: 0.0}
+  - {idx: 3, name: width_left, type: SUM, bias: 0.085, default: 0.0}
+  - {idx: 4, name: width_right, type: SUM, bias: 0.085, default: 0.0}
   outputs:
   - {idx: 0, name: value}
 - id: 26
@@ -342,10 +342,10 @@ nodes:
   subgraph_name: gaussian_kernel.yml
   inputs:
   - {idx: 0, name: phase, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 1, name: amplitude, type: SUM, bias: 0.27, default: 0.0}
-  - {idx: 2, name: center, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 3, name: width_left, type: SUM, bias: 0.14, default: 0.0}
-  - {idx: 4, name: width_right, type: SUM, bias: 0.14, default: 0.0}
+  - {idx: 1, name: amplitude, type: SUM, bias: 0.233, default: 0.0}
+  - {idx: 2, name: center, type: SUM, bias: 0.006, default: 0.0}
+  - {idx: 3, name: width_left, type: SUM, bias: 0.101, default: 0.0}
+  - {idx: 4, name: width_right, type: SUM, bias: 0.101, default: 0.0}
   outputs:
   - {idx: 0, name: value}
 - id: 31
@@ -354,10 +354,10 @@ nodes:
   subgraph_name: gaussian_kernel.yml
   inputs:
   - {idx: 0, name: phase, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 1, name: amplitude, type: SUM, bias: -0.27, default: 0.0}
-  - {idx: 2, name: center, type: SUM, bias: 0.5, default: 0.0}
-  - {idx: 3, name: width_left, type: SUM, bias: 0.14, default: 0.0}
-  - {idx: 4, name: width_right, type: SUM, bias: 0.14, default: 0.0}
+  - {idx: 1, name: amplitude, type: SUM, bias: -0.171, default: 0.0}
+  - {idx: 2, name: center, type: SUM, bias: 0.512, default: 0.0}
+  - {idx: 3, name: width_left, type: SUM, bias: 0.121, default: 0.0}
+  - {idx: 4, name: width_right, type: SUM, bias: 0.121, default: 0.0}
   outputs:
   - {idx: 0, name: value}
 - id: 32
@@ -366,10 +366,10 @@ nodes:
   subgraph_name: gaussian_kernel.yml
   inputs:
   - {idx: 0, name: phase, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 1, name: amplitude, type: SUM, bias: 0.28, default: 0.0}
-  - {idx: 2, name: center, type: SUM, bias: 0.6, default: 0.0}
-  - {idx: 3, name: width_left, type: SUM, bias: 0.11, default: 0.0}
-  - {idx: 4, name: width_right, type: SUM, bias: 0.11, default: 0.0}
+  - {idx: 1, name: amplitude, type: SUM, bias: 0.31, default: 0.0}
+  - {idx: 2, name: center, type: SUM, bias: 0.619, default: 0.0}
+  - {idx: 3, name: width_left, type: SUM, bias: 0.127, default: 0.0}
+  - {idx: 4, name: width_right, type: SUM, bias: 0.127, default: 0.0}
   outputs:
   - {idx: 0, name: value}
 - id: 33
@@ -378,10 +378,10 @@ nodes:
   subgraph_name: gaussian_kernel.yml
   inputs:
   - {idx: 0, name: phase, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 1, name: amplitude, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 2, name: center, type: SUM, bias: 0.25, default: 0.0}
-  - {idx: 3, name: width_left, type: SUM, bias: 0.1, default: 0.0}
-  - {idx: 4, name: width_right, type: SUM, bias: 0.1, default: 0.0}
+  - {idx: 1, name: amplitude, type: SUM, bias: 0.032, default: 0.0}
+  - {idx: 2, name: center, type: SUM, bias: 0.378, default: 0.0}
+  - {idx: 3, name: width_left, type: SUM, bias: 0.11, default: 0.0}
+  - {idx: 4, name: width_right, type: SUM, bias: 0.11, default: 0.0}
   outputs:
   - {idx: 0, name: value}
 - id: 34
@@ -438,10 +438,10 @@ nodes:
   subgraph_name: gaussian_kernel.yml
   inputs:
   - {idx: 0, name: phase, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 1, name: amplitude, type: SUM, bias: 0.27, default: 0.0}
-  - {idx: 2, name: center, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 3, name: width_left, type: SUM, bias: 0.14, default: 0.0}
-  - {idx: 4, name: width_right, type: SUM, bias: 0.14, default: 0.0}
+  - {idx: 1, name: amplitude, type: SUM, bias: 0.233, default: 0.0}
+  - {idx: 2, name: center, type: SUM, bias: 0.006, default: 0.0}
+  - {idx: 3, name: width_left, type: SUM, bias: 0.101, default: 0.0}
+  - {idx: 4, name: width_right, type: SUM, bias: 0.101, default: 0.0}
   outputs:
   - {idx: 0, name: value}
 - id: 39
@@ -450,10 +450,10 @@ nodes:
   subgraph_name: gaussian_kernel.yml
   inputs:
   - {idx: 0, name: phase, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 1, name: amplitude, type: SUM, bias: -0.27, default: 0.0}
-  - {idx: 2, name: center, type: SUM, bias: 0.5, default: 0.0}
-  - {idx: 3, name: width_left, type: SUM, bias: 0.14, default: 0.0}
-  - {idx: 4, name: width_right, type: SUM, bias: 0.14, default: 0.0}
+  - {idx: 1, name: amplitude, type: SUM, bias: -0.171, default: 0.0}
+  - {idx: 2, name: center, type: SUM, bias: 0.512, default: 0.0}
+  - {idx: 3, name: width_left, type: SUM, bias: 0.121, default: 0.0}
+  - {idx: 4, name: width_right, type: SUM, bias: 0.121, default: 0.0}
   outputs:
   - {idx: 0, name: value}
 - id: 40
@@ -462,10 +462,10 @@ nodes:
   subgraph_name: gaussian_kernel.yml
   inputs:
   - {idx: 0, name: phase, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 1, name: amplitude, type: SUM, bias: 0.28, default: 0.0}
-  - {idx: 2, name: center, type: SUM, bias: 0.6, default: 0.0}
-  - {idx: 3, name: width_left, type: SUM, bias: 0.11, default: 0.0}
-  - {idx: 4, name: width_right, type: SUM, bias: 0.11, default: 0.0}
+  - {idx: 1, name: amplitude, type: SUM, bias: 0.31, default: 0.0}
+  - {idx: 2, name: center, type: SUM, bias: 0.619, default: 0.0}
+  - {idx: 3, name: width_left, type: SUM, bias: 0.127, default: 0.0}
+  - {idx: 4, name: width_right, type: SUM, bias: 0.127, default: 0.0}
   outputs:
   - {idx: 0, name: value}
 - id: 41
@@ -474,10 +474,10 @@ nodes:
   subgraph_name: gaussian_kernel.yml
   inputs:
   - {idx: 0, name: phase, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 1, name: amplitude, type: SUM, bias: 0.0, default: 0.0}
-  - {idx: 2, name: center, type: SUM, bias: 0.25, default: 0.0}
-  - {idx: 3, name: width_left, type: SUM, bias: 0.1, default: 0.0}
-  - {idx: 4, name: width_right, type: SUM, bias: 0.1, default: 0.0}
+  - {idx: 1, name: amplitude, type: SUM, bias: 0.032, default: 0.0}
+  - {idx: 2, name: center, type: SUM, bias: 0.378, default: 0.0}
+  - {idx: 3, name: width_left, type: SUM, bias: 0.11, default: 0.0}
+  - {idx: 4, name: width_right, type: SUM, bias: 0.11, default: 0.0}
   outputs:
   - {idx: 0, name: value}
 - id: 42
@@ -491,21 +491,21 @@ nodes:
   type: OUTPUT
   name: fl_hip_roll
   inputs:
-  - {idx: 0, name: in1, type: SUM, bias: 0.0, default: 0.0}
+  - {idx: 0, name: in1, type: SUM, bias: -0.064, default: 0.0}
   outputs:
   - {idx: 0, name: out1}
 - id: 44
   type: OUTPUT
   name: fl_hip_pitch
   inputs:
-  - {idx: 0, name: in1, type: SUM, bias: 0.4, default: 0.0}
+  - {idx: 0, name: in1, type: SUM, bias: 0.437, default: 0.0}
   outputs:
   - {idx: 0, name: out1}
 - id: 45
   type: OUTPUT
   name: fl_knee
   inputs:
-  - {idx: 0, name: in1, type: SUM, bias: 0.45, default: 0.0}
+  - {idx: 0, name: in1, type: SUM, bias: 0.74, default: 0.0}
   outputs:
   - {idx: 0, name: out1}
 - id: 46
@@ -519,21 +519,21 @@ nodes:
   type: OUTPUT
   name: fr_hip_roll
   inputs:
-  - {idx: 0, name: in1, type: SUM, bias: 0.0, default: 0.0}
+  - {idx: 0, name: in1, type: SUM, bias: -0.064, default: 0.0}
   outputs:
   - {idx: 0, name: out1}
 - id: 48
   type: OUTPUT
   name: fr_hip_pitch
   inputs:
-  - {idx: 0, name: in1, type: SUM, bias: 0.4, default: 0.0}
+  - {idx: 0, name: in1, type: SUM, bias: 0.437, default: 0.0}
   outputs:
   - {idx: 0, name: out1}
 - id: 49
   type: OUTPUT
   name: fr_knee
   inputs:
-  - {idx: 0, name: in1, type: SUM, bias: 0.45, default: 0.0}
+  - {idx: 0, name: in1, type: SUM, bias: 0.74, default: 0.0}
   outputs:
   - {idx: 0, name: out1}
 - id: 50
@@ -547,21 +547,21 @@ nodes:
   type: OUTPUT
   name: rl_hip_roll
   inputs:
-  - {idx: 0, name: in1, type: SUM, bias: 0.0, default: 0.0}
+  - {idx: 0, name: in1, type: SUM, bias: -0.064, default: 0.0}
   outputs:
   - {idx: 0, name: out1}
 - id: 52
   type: OUTPUT
   name: rl_hip_pitch
   inputs:
-  - {idx: 0, name: in1, type: SUM, bias: 0.4, default: 0.0}
+  - {idx: 0, name: in1, type: SUM, bias: 0.053, default: 0.0}
   outputs:
   - {idx: 0, name: out1}
 - id: 53
   type: OUTPUT
   name: rl_knee
   inputs:
-  - {idx: 0, name: in1, type: SUM, bias: 0.45, default: 0.0}
+  - {idx: 0, name: in1, type: SUM, bias: -0.323, default: 0.0}
   outputs:
   - {idx: 0, name: out1}
 - id: 54
@@ -575,21 +575,21 @@ nodes:
   type: OUTPUT
   name: rr_hip_roll
   inputs:
-  - {idx: 0, name: in1, type: SUM, bias: 0.0, default: 0.0}
+  - {idx: 0, name: in1, type: SUM, bias: -0.064, default: 0.0}
   outputs:
   - {idx: 0, name: out1}
 - id: 56
   type: OUTPUT
   name: rr_hip_pitch
   inputs:
-  - {idx: 0, name: in1, type: SUM, bias: 0.4, default: 0.0}
+  - {idx: 0, name: in1, type: SUM, bias: 0.053, default: 0.0}
   outputs:
   - {idx: 0, name: out1}
 - id: 57
   type: OUTPUT
   name: rr_knee
   inputs:
-  - {idx: 0, name: in1, type: SUM, bias: 0.45, default: 0.0}
+  - {idx: 0, name: in1, type: SUM, bias: -0.323, default: 0.0}
   outputs:
   - {idx: 0, name: out1}
 edges:

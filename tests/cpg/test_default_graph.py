@@ -14,7 +14,7 @@ from bagel.cpg.spec import EASY4_JOINTS, EASY4_LEGS
 from bagel.nodetypes import ATOMIC_TYPES
 
 ACTUATORS = [f"{leg}_{j}" for leg in EASY4_LEGS for j in EASY4_JOINTS]
-STEPS_PER_CYCLE = 200  # 0.5 Hz at dt = 0.01 s
+STEPS_PER_CYCLE = 140  # 5/7 Hz at dt = 0.01 s
 
 # keys c_bagel reads (DESIGN.md section 3); pybolero's `parameters` and `descriptions` are
 # top-level sections c_bagel skips

@@ -44,9 +44,9 @@ def test_duty_factors_and_cycle_of_the_default_gait():
     from locomotion_env.plots import duty_factors
 
     record = record_episode(_graph(), EnvConfig(max_time_ms=6000.0))
-    assert cycle_period(record) == pytest.approx(2.0)  # the graph's 0.5 Hz
+    assert cycle_period(record) == pytest.approx(1.4)  # the graph's 5/7 Hz
     record.frequency_hint = None
-    assert cycle_period(record) == pytest.approx(2.0, abs=0.1)  # found from the joint angles
+    assert cycle_period(record) == pytest.approx(1.4, abs=0.1)  # found from the joint angles
     duty = duty_factors(record)
     assert set(duty) == {"fl", "fr", "rl", "rr"}
     assert all(0.3 < d < 0.95 for d in duty.values())
