@@ -35,9 +35,6 @@ def test_default_run_finishes_in_about_five_minutes_and_improves(default_run):
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(reason="the paper's fitness in this environment ranks slower, less slipping "
-                          "gaits better; the measured default run reached 0.230 m/s "
-                          "(docs/evolve.md)", strict=False)
 def test_default_run_walks_at_a_quarter_metre_per_second(default_run):
     out, _, _ = default_run
     best = json.loads((out / "summary.json").read_text())["best_metrics"]
