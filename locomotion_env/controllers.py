@@ -208,7 +208,8 @@ class _SequenceBlock:
 
     ``ev`` is a batched evaluator with one instance per graph (``ev.run`` of inputs of
     shape (n_steps, size, n_in) gives outputs of shape (n_steps, size, n_out)). Steps are
-    computed in growing pieces (see :data:`GROWTH`), at most ``horizon`` in all.
+    computed in growing pieces (see :data:`GROWTH`), at most ``horizon`` in all, and kept
+    as ``run`` returns them.
     """
 
     def __init__(self, ev: Any, size: int, ctrl: _GraphController, dt: float,
@@ -222,7 +223,7 @@ class _SequenceBlock:
         self.dt = dt
         self.horizon = horizon
         self.done = 0
-        self.data = np.zeros((size, 0, self.n_act))
+        self.pieces: list[tuple[int, np.ndarray]] = []  # (first step, outputs (n, size, n_out))
         self.error = ""  # why the steps from ``self.done`` on are not valid
         ev.reset()
 
@@ -236,16 +237,24 @@ class _SequenceBlock:
         x = np.zeros((n, self.size, self.n_in))
         if self.uses_time:
             x[:] = ((self.done + np.arange(n)) * self.dt)[:, None, None]
-        block = np.zeros((self.size, self.done + n, self.n_act))
-        block[:, :self.done] = self.data
         try:
             y = np.asarray(self.ev.run(x), dtype=float).reshape(n, self.size, len(self.out_idx))
         except Exception as exc:  # noqa: BLE001 - a controller fault fails the evaluation
             self.error = f"raised {type(exc).__name__}: {exc} at t = {self.done * self.dt:.3f} s"
             return
-        block[:, self.done:, self.out_idx] = y.transpose(1, 0, 2)
-        self.data = block
+        self.pieces.append((self.done, y))
         self.done += n
+
+    def rows(self, index: int, k: int, n: int) -> tuple[np.ndarray, int]:
+        """Targets of graph ``index`` for steps ``k`` to ``k + n``, shape (n, n_act), and
+        how many of them were computed."""
+        self.ensure(k + n)
+        out = np.zeros((n, self.n_act))
+        for start, y in self.pieces:
+            lo, hi = max(k, start), min(k + n, start + y.shape[0])
+            if lo < hi:
+                out[lo - k:hi - k, self.out_idx] = y[lo - start:hi - start, index]
+        return out, max(0, min(k + n, self.done) - k)
 
     def source(self, index: int, name: str) -> ControlSource:
         """The control source of graph ``index``."""
@@ -263,12 +272,9 @@ class _BlockSource(ControlSource):
 
     def take(self, n: int) -> tuple[np.ndarray, int, str]:
         b = self.block
-        b.ensure(self.k + n)
-        out = np.zeros((n, b.n_act))
-        rows = b.data[self.index, self.k:self.k + n]
-        out[:rows.shape[0]] = rows
-        valid = min(_first_invalid(rows), rows.shape[0])
-        if valid < n and b.error and valid == rows.shape[0]:
+        out, computed = b.rows(self.index, self.k, n)
+        valid = min(_first_invalid(out[:computed]), computed)
+        if valid < n and valid == computed:
             reason = f"{self.name} {b.error}"
         elif valid < n:
             reason = f"invalid action (non-finite) at t = {(self.k + valid) * b.dt:.3f} s"
