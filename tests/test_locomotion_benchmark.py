@@ -77,3 +77,54 @@ def test_benchmark_script_tiny_budget(tmp_path):
     for cond in ("nominal", "friction 0.7", "friction 0.9", "torso +10 %", "start noise"):
         assert cond in robust
     assert not math.isnan(float(runs[0]["dist_20s"]))
+
+
+def _load_methods():
+    path = ROOT / "benchmarks" / "locomotion" / "methods.py"
+    spec = importlib.util.spec_from_file_location("loco_methods", path)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules["loco_methods"] = module  # dataclasses look their module up
+    spec.loader.exec_module(module)
+    return module
+
+
+class _Result:
+    def __init__(self, fitness, speed, collided=False):
+        self.fitness = fitness
+        self.metrics = {"mean_speed": speed, "collided": collided, "failed": False}
+
+
+class _Graph:
+    def __init__(self, name):
+        self.name = name
+
+    def copy(self):
+        return _Graph(self.name)
+
+
+def test_trace_tracks_best_and_best_walker_separately():
+    m = _load_methods()
+    trace = m.Trace("cmaes", 0)
+    # a slow best, then a walker that is worse, a colliding fast one, a better walker
+    trace.add([_Graph("slow")], [_Result(10.0, 0.10)], 0.0)
+    trace.add([_Graph("w1"), _Graph("crash")], [_Result(12.0, 0.30), _Result(1.0, 0.40, True)], 0.0)
+    trace.add([_Graph("w2")], [_Result(11.0, 0.26)], 0.0)
+    assert trace.best_fitness == 1.0 and trace.best_graph.name == "crash"
+    assert trace.evals_to_walk is None  # the best-so-far never walks
+    assert trace.evals_to_any_walk == 2
+    assert trace.walker_fitness == 11.0 and trace.walker_graph.name == "w2"
+
+
+def test_sabre_config_scales_new_structure_with_sigma():
+    m = _load_methods()
+    shipped = m.sabre_config(0, 100, 10, False)
+    small = m.sabre_config(0, 100, 10, False, sigma=0.002)
+    assert small["perturbation"]["sigma_init"] == 0.002
+    assert small["perturbation"]["sigma_min"] == pytest.approx(0.0002)
+    assert small["structure"]["kernel_amplitude"] == [-0.004, 0.004]
+    assert small["structure"]["new_weight_std"] == pytest.approx(0.02)
+    # without a sigma, SABRE's shipped settings are kept
+    assert shipped["structure"]["new_weight_std"] == 1.0
+    from sabre.config import config_from_dict
+
+    config_from_dict(small)  # the scaled settings are a valid SABRE configuration

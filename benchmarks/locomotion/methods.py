@@ -55,6 +55,13 @@ class Trace:
         Evaluations until the best-so-far individual first walks (:func:`walks`).
     time_to_walk : float or None
         Wall time (s) at the end of that batch.
+    evals_to_any_walk, time_to_any_walk : int or float or None
+        The same for the first individual that walks, best or not.
+    walker_fitness : float
+        Best fitness among the individuals that walk (inf if none did).
+    walker_metrics : dict
+    walker_graph : bagel.Graph or None
+        That individual.
     """
 
     method: str
@@ -67,6 +74,11 @@ class Trace:
     best_graph: Any = None
     evals_to_walk: int | None = None
     time_to_walk: float | None = None
+    evals_to_any_walk: int | None = None
+    time_to_any_walk: float | None = None
+    walker_fitness: float = math.inf
+    walker_metrics: dict[str, Any] = field(default_factory=dict)
+    walker_graph: Any = None
 
     def add(self, graphs: list[Any], results: list[Any], t0: float) -> None:
         """Record a batch of evaluations (graphs and their EvaluationResults, in order)."""
@@ -80,6 +92,14 @@ class Trace:
                 self.best_fitness = f
                 self.best_metrics = dict(res.metrics)
                 self.best_graph = graph.copy()
+            if walks(res.metrics):
+                if self.evals_to_any_walk is None:
+                    self.evals_to_any_walk = len(self.fitness)
+                    self.time_to_any_walk = now
+                if f < self.walker_fitness:
+                    self.walker_fitness = f
+                    self.walker_metrics = dict(res.metrics)
+                    self.walker_graph = graph.copy()
             if self.evals_to_walk is None and walks(self.best_metrics):
                 self.evals_to_walk = len(self.fitness)
                 self.time_to_walk = now
@@ -92,7 +112,16 @@ class Trace:
 def sabre_config(seed: int, budget: int, population: int, fixed: bool,
                  sigma: float | None = None) -> dict[str, Any]:
     """The shipped ``default_sabre.yml`` with the run's seed, budget, population and,
-    if given, initial step size ``sigma`` (fraction of each parameter's range)."""
+    if given, initial step size ``sigma`` (fraction of each parameter's range).
+
+    A given ``sigma`` also scales what SABRE adds, so that new structure starts
+    about as close to neutral as a perturbation is small: the floor of the
+    self-adaptive step becomes ``sigma / 10``, a new kernel's amplitude is drawn
+    from ``+-2 sigma`` rad (the amplitude range is 2 rad) and a new edge's weight
+    from ``N(0, 10 sigma)`` (the weight range is 10). With the shipped values
+    (amplitudes up to 0.1 rad, weights of standard deviation 1) every structural
+    change of the tuned EASY4 gait is a step far outside its narrow fitness valley.
+    """
     import sabre
 
     with open(sabre.default_config_path(), encoding="utf-8") as fh:
@@ -101,7 +130,13 @@ def sabre_config(seed: int, budget: int, population: int, fixed: bool,
                 fixed_structure=bool(fixed), max_generations=None, target_fitness=None)
     data["checkpoint"] = {"path": None, "every": 1}
     if sigma is not None:
-        data["perturbation"] = {**data.get("perturbation", {}), "sigma_init": float(sigma)}
+        sigma = float(sigma)
+        pert = data.get("perturbation", {})
+        data["perturbation"] = {**pert, "sigma_init": sigma,
+                                "sigma_min": min(float(pert.get("sigma_min", 0.002)), sigma / 10)}
+        data["structure"] = {**data.get("structure", {}),
+                             "kernel_amplitude": [-2.0 * sigma, 2.0 * sigma],
+                             "new_weight_std": 10.0 * sigma}
     return data
 
 

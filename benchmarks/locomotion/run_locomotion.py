@@ -61,9 +61,10 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     p.add_argument("--budget-evals", type=int, default=1200, help="evaluations per run")
     p.add_argument("--population", type=int, default=20,
                    help="SABRE population and CMA-ES samples per update")
-    p.add_argument("--sigma", type=float, default=None,
+    p.add_argument("--sigma", type=float, default=0.002,
                    help="initial step size, fraction of each parameter's range, for SABRE "
-                        "and CMA-ES (default: SABRE's sigma_init, 0.1)")
+                        "and CMA-ES (default 0.002: the tuned default gait sits in a fitness "
+                        "valley about 1e-3 of each range wide)")
     p.add_argument("--methods", default=",".join(METHODS), help="comma list of " + ", ".join(METHODS))
     p.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="rollout threads")
     p.add_argument("--graph", default=None, help="initial graph (default: shipped easy4_cpg.yml)")
@@ -85,25 +86,32 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
 
 
 def _fmt(x, digits: int = 3) -> str:
-    if x is None or (isinstance(x, float) and math.isnan(x)):
+    if x is None or (isinstance(x, float) and not math.isfinite(x)):
         return "-"
     if isinstance(x, int):
         return str(x)
     return f"{x:.{digits}g}" if abs(x) >= 1000 else f"{x:.{digits}f}"
 
 
-def run_rows(traces: list[Trace], dist20: dict) -> list[dict]:
+def run_rows(traces: list[Trace], dist20: dict, rescored: dict) -> list[dict]:
     rows = []
     for t in traces:
         m = t.best_metrics
+        r = rescored.get((t.method, t.seed), {})
         rows.append({"method": t.method, "seed": t.seed, "evals": len(t.fitness),
                      "wall_s": t.elapsed[-1] if t.elapsed else math.nan,
                      "evals_to_walk": t.evals_to_walk, "time_to_walk_s": t.time_to_walk,
+                     "evals_to_any_walk": t.evals_to_any_walk,
+                     "time_to_any_walk_s": t.time_to_any_walk,
+                     "walker_fitness": t.walker_fitness,
+                     "walker_speed": float(t.walker_metrics.get("mean_speed", math.nan)),
                      "fitness": t.best_fitness,
                      **{k: float(m.get(k, math.nan)) for k in TERMS},
                      "mean_speed": float(m.get("mean_speed", math.nan)),
                      "dist_20s": dist20.get((t.method, t.seed), math.nan),
-                     "collided": bool(m.get("collided"))})
+                     "collided": bool(m.get("collided")),
+                     "rescored_fitness": r.get("fitness", math.nan),
+                     "rescored_speed": r.get("mean_speed", math.nan)})
     return rows
 
 
@@ -114,9 +122,10 @@ def median_rows(rows: list[dict], methods: list[str]) -> list[dict]:
         if not group:
             continue
         med = {"method": method, "seed": "median"}
-        for key in ("evals", "wall_s", "fitness", *TERMS, "mean_speed", "dist_20s"):
+        for key in ("evals", "wall_s", "fitness", *TERMS, "mean_speed", "dist_20s",
+                    "walker_fitness", "walker_speed", "rescored_fitness", "rescored_speed"):
             med[key] = float(np.nanmedian([r[key] for r in group]))
-        for key in ("evals_to_walk", "time_to_walk_s"):
+        for key in ("evals_to_walk", "time_to_walk_s", "evals_to_any_walk", "time_to_any_walk_s"):
             vals = [r[key] for r in group]
             # a run that never walked counts as "later than any that did"
             reached = [v for v in vals if v is not None]
@@ -131,8 +140,10 @@ def median_rows(rows: list[dict], methods: list[str]) -> list[dict]:
     return out
 
 
-COLUMNS = ("method", "seed", "evals", "wall_s", "evals_to_walk", "time_to_walk_s", "fitness",
-           *TERMS, "mean_speed", "dist_20s", "collided")
+COLUMNS = ("method", "seed", "evals", "wall_s", "evals_to_walk", "time_to_walk_s",
+           "evals_to_any_walk", "time_to_any_walk_s", "fitness", *TERMS, "mean_speed",
+           "dist_20s", "collided", "walker_fitness", "walker_speed", "rescored_fitness",
+           "rescored_speed")
 
 
 def write_table(rows: list[dict], medians: list[dict], out: Path, header: str) -> str:
@@ -142,6 +153,10 @@ def write_table(rows: list[dict], medians: list[dict], out: Path, header: str) -
         for r in rows + medians:
             w.writerow({k: ("" if v is None else v) for k, v in r.items()})
     names = {"evals_to_walk": "evals to 0.25 m/s", "time_to_walk_s": "time to 0.25 m/s (s)",
+             "evals_to_any_walk": "evals to any walker",
+             "time_to_any_walk_s": "time to any walker (s)",
+             "walker_fitness": "best walker fitness", "walker_speed": "best walker speed",
+             "rescored_fitness": "re-scored fitness", "rescored_speed": "re-scored speed",
              "fitness": "best fitness", "mean_speed": "speed (m/s)", "dist_20s": "p_x in 20 s (m)",
              "wall_s": "wall (s)", "collided": "collided"}
     cols = list(COLUMNS)
@@ -151,16 +166,23 @@ def write_table(rows: list[dict], medians: list[dict], out: Path, header: str) -
         lines.append("| " + " | ".join(_fmt(r[c]) if c not in ("method", "seed", "collided")
                                       else str(r[c]) for c in cols) + " |")
     lines += ["", "Median over seeds (evals/time to 0.25 m/s: median with a run that never "
-              "walked counted as never; `reached` = runs that walked):", "",
+              "walked counted as never; `reached` = runs that walked; \"walker\": the best "
+              "individual that walks at 0.25 m/s without a collision; \"re-scored\": the "
+              "best individual's median over start poses with 0.05 rad of noise per joint):",
+              "",
               "| method | best fitness | ratio to CMA-ES | f_s | f_t1 | f_t2 | speed (m/s) | "
-              "p_x in 20 s (m) | evals to 0.25 m/s (reached) | time to 0.25 m/s (s) |",
-              "|---|---|---|---|---|---|---|---|---|---|"]
+              "p_x in 20 s (m) | evals to 0.25 m/s (reached) | time to 0.25 m/s (s) | "
+              "evals to any walker | best walker fitness | best walker speed (m/s) | "
+              "re-scored fitness | re-scored speed (m/s) |",
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for m in medians:
         lines.append(f"| {LABELS[m['method']]} | {_fmt(m['fitness'])} | {_fmt(m['ratio_to_cmaes'])} | "
                      f"{_fmt(m['f_s'])} | {_fmt(m['f_t1'])} | {_fmt(m['f_t2'])} | "
                      f"{_fmt(m['mean_speed'])} | {_fmt(m['dist_20s'])} | "
                      f"{_fmt(m['evals_to_walk'])} ({m['evals_to_walk_reached']}) | "
-                     f"{_fmt(m['time_to_walk_s'], 1)} |")
+                     f"{_fmt(m['time_to_walk_s'], 1)} | {_fmt(m['evals_to_any_walk'])} | "
+                     f"{_fmt(m['walker_fitness'])} | {_fmt(m['walker_speed'])} | "
+                     f"{_fmt(m['rescored_fitness'])} | {_fmt(m['rescored_speed'])} |")
     text = "\n".join(lines) + "\n"
     (out / "table.md").write_text(text, encoding="utf-8")
     return text
@@ -226,24 +248,69 @@ def distance_in(graphs: dict, seconds: float, task_cls, workers: int) -> dict:
     return {k: float(r.metrics.get("p_x", math.nan)) for k, r in zip(keys, res, strict=True)}
 
 
-def robustness(graph, out: Path, noise_seeds: int, config) -> str:
+def rescore(graphs: dict, config, task_cls, workers: int, noise: float, n: int) -> dict:
+    """Median fitness and speed of each graph over ``n`` start poses with ``noise`` rad.
+
+    The searches score every candidate on one deterministic episode, so a best
+    individual may owe part of its fitness to that one start; this is the check.
+    """
+    cfg = config.replace(StartPoseNoise=noise)
+    task = task_cls(cfg, nthread=workers)
+    keys = list(graphs)
+    seeds = list(range(1, n + 1))
+    res = task.evaluate_batch([graphs[k] for k in keys for _ in seeds], seeds * len(keys))
+    task.close()
+    out = {}
+    for i, k in enumerate(keys):
+        part = res[i * n:(i + 1) * n]
+        out[k] = {"fitness": float(np.median([r.fitness for r in part])),
+                  "mean_speed": float(np.median([r.metrics.get("mean_speed", math.nan)
+                                                 for r in part]))}
+    return out
+
+
+def robustness(graphs: dict, out: Path, noise_seeds: int, config) -> str:
+    """Re-evaluate each ``{label: graph}`` under the issue's changes; one table each."""
     from locomotion_env.robustness import default_perturbations, evaluate_robustness, summarise
 
-    rows = evaluate_robustness(graph, config, default_perturbations(noise_seeds))
+    all_rows, lines = [], []
+    for label, graph in graphs.items():
+        rows = evaluate_robustness(graph, config, default_perturbations(noise_seeds))
+        all_rows += [{"graph": label, **r} for r in rows]
+        lines += [f"{label}:", "",
+                  "| condition | episodes | collisions | speed min / median / max (m/s) | "
+                  "fitness min / median / max |", "|---|---|---|---|---|"]
+        for s in summarise(rows):
+            lines.append(f"| {s['perturbation']} | {s['n']} | {s['collisions']} | "
+                         f"{s['speed_min']:.3f} / {s['speed_median']:.3f} / "
+                         f"{s['speed_max']:.3f} | {_fmt(s['fitness_min'])} / "
+                         f"{_fmt(s['fitness_median'])} / {_fmt(s['fitness_max'])} |")
+        lines.append("")
     with open(out / "robustness.csv", "w", newline="", encoding="utf-8") as fh:
-        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
+        w = csv.DictWriter(fh, fieldnames=list(all_rows[0]))
         w.writeheader()
-        w.writerows(rows)
-    lines = ["| condition | episodes | collisions | speed min / median / max (m/s) | "
-             "fitness min / median / max |", "|---|---|---|---|---|"]
-    for s in summarise(rows):
-        lines.append(f"| {s['perturbation']} | {s['n']} | {s['collisions']} | "
-                     f"{s['speed_min']:.3f} / {s['speed_median']:.3f} / {s['speed_max']:.3f} | "
-                     f"{_fmt(s['fitness_min'])} / {_fmt(s['fitness_median'])} / "
-                     f"{_fmt(s['fitness_max'])} |")
-    text = "\n".join(lines) + "\n"
+        w.writerows(all_rows)
+    text = "\n".join(lines)
     (out / "robustness.md").write_text(text, encoding="utf-8")
     return text
+
+
+def save_walker(trace: Trace, out: Path) -> Path:
+    """Write the best walking graph with its figures in a leading comment."""
+    import bagel
+
+    m = trace.walker_metrics
+    path = out / "best_walker.yml"
+    bagel.save_graph(trace.walker_graph, path)
+    head = (f"# Evolved EASY4 controller: {LABELS[trace.method]}, seed {trace.seed}, "
+            f"from graphs/easy4_cpg.yml ({len(trace.fitness)} evaluations).\n"
+            f"# {m.get('duration_s', math.nan):g} s episode: paper fitness {trace.walker_fitness:.3f} "
+            f"(f_s {m.get('f_s', math.nan):.3f}, f_t1 {m.get('f_t1', math.nan):.3f}, "
+            f"f_t2 {m.get('f_t2', math.nan):.3f}), mean forward speed "
+            f"{m.get('mean_speed', math.nan):.3f} m/s, p_x {m.get('p_x', math.nan):.2f} m, "
+            f"no collision.\n")
+    path.write_text(head + path.read_text(encoding="utf-8"), encoding="utf-8")
+    return path
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -277,13 +344,15 @@ def main(argv: list[str] | None = None) -> int:
     best = min(traces, key=lambda t: t.best_fitness)
     dist20 = distance_in({(t.method, t.seed): t.best_graph for t in traces}, args.distance_seconds,
                          GraphLocomotionTask, args.workers)
-    rows = run_rows(traces, dist20)
+    rescored = rescore({(t.method, t.seed): t.best_graph for t in traces}, env,
+                       GraphLocomotionTask, args.workers, 0.05, args.noise_seeds)
+    rows = run_rows(traces, dist20, rescored)
     medians = median_rows(rows, args.methods)
     load1 = os.getloadavg()[0]
     header = (f"Locomotion benchmark, {started}, {platform.node()} ({os.cpu_count()} CPUs, "
               f"load average {load0:.1f} at start, {load1:.1f} at end); budget "
               f"{args.budget_evals} evaluations per run, population {args.population}, "
-              f"seeds {args.seeds}, sigma {args.sigma or 'SABRE default (0.1)'}, "
+              f"seeds {args.seeds}, sigma {args.sigma}, "
               f"{args.max_time_ms / 1000:g} s episodes, "
               f"{args.workers} rollout threads. Overall best: {best.method} seed {best.seed}.")
     print(write_table(rows, medians, out, header))
@@ -291,8 +360,16 @@ def main(argv: list[str] | None = None) -> int:
     if not args.no_plots:
         plot_curves(traces, args.methods, out / "learning_curves.png")
         gait_plots(best.best_graph, out, f"{best.method} seed {best.seed}", env)
+    walker = min(traces, key=lambda t: t.walker_fitness)
+    if walker.walker_graph is not None:
+        print(f"best walker: {walker.method} seed {walker.seed}, fitness "
+              f"{walker.walker_fitness:.3f}, written to {save_walker(walker, out)}")
     if not args.no_robustness:
-        print(robustness(best.best_graph, out, args.noise_seeds, env))
+        checks = {f"overall best ({best.method}, seed {best.seed})": best.best_graph}
+        if walker.walker_graph is not None and walker.walker_fitness > best.best_fitness:
+            checks[f"best walker ({walker.method}, seed {walker.seed})"] = walker.walker_graph
+        checks["initial graph"] = graph
+        print(robustness(checks, out, args.noise_seeds, env))
     print(f"written to {out}")
     return 0
 
