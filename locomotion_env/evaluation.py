@@ -32,7 +32,7 @@ from .controllers import (
     population_sources,
 )
 from .errors import ControllerError, LocomotionError
-from .fitness import EpisodeMetrics
+from .fitness import FAILURE_FITNESS, EpisodeMetrics
 from .robot import RobotModel, load_robot
 from .simulation import Outcome, RolloutRunner, StepSimulator
 
@@ -194,8 +194,18 @@ class LocomotionTask:
     config : EnvConfig, mapping, YAML path or None
         Environment configuration.
     nthread : int, optional
-        Rollout threads for batches (default: the number of CPUs).
+        Rollout threads for batches (default
+        :func:`bolero_core.parallel.worker_threads`: 1 inside a pool or Dask worker,
+        all available cores in the main process).
+
+    Attributes
+    ----------
+    failure_fitness : float
+        Fitness of an evaluation that failed (:data:`FAILURE_FITNESS`); the parallel
+        back-ends record it for a candidate whose evaluation raised.
     """
+
+    failure_fitness = FAILURE_FITNESS
 
     def __init__(self, config: EnvConfig | Mapping | str | Path | None = None,
                  nthread: int | None = None) -> None:
@@ -219,7 +229,11 @@ class LocomotionTask:
 
     def _batch_runner(self) -> RolloutRunner:
         if self._runner is None:
-            self._runner = RolloutRunner(self.robot, self.nthread)
+            from bolero_core.parallel import worker_threads
+
+            # a pool worker already runs one process per core: one thread there
+            nthread = worker_threads() if self.nthread is None else self.nthread
+            self._runner = RolloutRunner(self.robot, nthread)
         return self._runner
 
     def close(self) -> None:

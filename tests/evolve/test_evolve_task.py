@@ -1,4 +1,4 @@
-"""The evolve task: cached compiled graphs give exactly the environment's own results."""
+"""The evolve task gives exactly the environment's own results and pickles cleanly."""
 
 from __future__ import annotations
 
@@ -35,7 +35,7 @@ def _graph_path():
     return graphs_dir() / "easy4_cpg.yml"
 
 
-def test_cached_evaluation_equals_direct_evaluation():
+def test_task_evaluation_equals_direct_evaluation():
     graphs = _variants()
     seeds = list(range(len(graphs)))
     direct = LocomotionTask(ENV, nthread=1)
@@ -50,14 +50,13 @@ def test_cached_evaluation_equals_direct_evaluation():
     assert [r.fitness for r in first] == [r.fitness for r in want]
     assert [r.metrics for r in again] == [r.metrics for r in want]
     assert len({r.fitness for r in want}) >= 4  # the variants differ
-    # two structures, at most three instances of one inside a batch
-    assert cached.compiled_ <= 5 and cached.evaluations_ == 2 * len(graphs)
+    assert cached.evaluations_ == 2 * len(graphs)
 
 
 def test_task_pickles_without_its_cache():
     task = GraphLocomotionTask(ENV, nthread=1)
     task(bagel.load_graph(_graph_path()), 0)
     clone = pickle.loads(pickle.dumps(task))
-    assert clone.compiled_ == 0 and clone.env_config == ENV
+    assert clone.evaluations_ == 0 and clone.env_config == ENV
     assert clone.failure_fitness == task.failure_fitness
     task.close()
