@@ -103,7 +103,73 @@ _RISKY = {"DIVIDE", "SIN", "COS", "TAN", "ASIN", "ACOS", "SQRT", "POW", "MOD", "
 _SLOPE = repr(float(SIGMOID_SLOPE))
 
 
-class _Gen:
+class _MergeCode:
+    """The expression of a port's merged value, shared by the scalar and the sequence
+    generators so that both compute every merge in the same order of operations.
+
+    A subclass names its helper functions (``prefix``: ``_min``, ``_max``, ``_median``,
+    ``_sqrt``; ``abs_name``), puts statements where they belong (:meth:`emit`), names
+    parameters (``p``) and says how a weighted sum divides (:meth:`weighted_value`).
+    """
+
+    prefix = "_"
+    abs_name = "abs"
+    tmp: int
+
+    def new_tmp(self) -> str:
+        self.tmp += 1
+        return f"t{self.tmp}"
+
+    def emit(self, line: str) -> None:
+        raise NotImplementedError
+
+    def p(self, index: int) -> str:
+        raise NotImplementedError
+
+    def weighted_value(self, total: str, sum_w: str, b: str) -> str:
+        return f"(({total} / {sum_w} + {b}) if {sum_w} > {_EPS} else {b})"
+
+    def merge_terms(self, port: PortPlan, es: list[str]) -> str:
+        """Expression of ``port``'s merged value from its terms ``es`` (edge and input values
+        times their weights); statements it needs first go to :meth:`emit`."""
+        b, d = self.p(port.bias), self.p(port.default)
+        m, fn = port.merge, self.prefix
+        if m == "SUM":
+            return " + ".join([b, *es]) if es else f"{b} + {d}"
+        if m == "PRODUCT":
+            return " * ".join([b, *(f"({e})" for e in es)]) if es else f"{b} * {d}"
+        if m in ("MIN", "MAX"):
+            return f"{fn}{m.lower()}({', '.join([b, *(es or [d])])})"
+        if m == "MEAN":
+            if not es:
+                return f"(0.0 + {d}) / 1.0 + {b}"
+            return f"(0.0 + {' + '.join(es)}) / {float(len(es))!r} + {b}"
+        if m == "MEDIAN":
+            if not es:
+                return f"{d} + {b}"
+            return f"{fn}median(({', '.join(es)},)) + {b}"
+        if m == "NORM":
+            if not es:
+                return f"{fn}sqrt({b} * {b} + {d} * {d})"
+            names = []
+            for e in es:
+                t = self.new_tmp()
+                self.emit(f"{t} = {e}")
+                names.append(f"{t} * {t}")
+            return f"{fn}sqrt({' + '.join([f'{b} * {b}', *names])})"
+        if m == "WEIGHTED_SUM":
+            if not es:
+                return f"(0.0 + {d}) / 1.0 + {b}"
+            total, sum_w = self.new_tmp(), self.new_tmp()
+            weights = ["1.0"] if port.external is not None else []
+            weights += [self.p(w) for _, w in port.edges]
+            self.emit(f"{total} = 0.0 + {' + '.join(es)}")
+            self.emit(f"{sum_w} = 0.0 + {' + '.join(f'{self.abs_name}({w})' for w in weights)}")
+            return self.weighted_value(total, sum_w, b)
+        raise ValueError(f"unknown merge {m!r}")
+
+
+class _Gen(_MergeCode):
     """Generates the body of one step function (or, with ``constant=True``, the factory lines
     of the constant operations, always with the safe helpers)."""
 
@@ -121,10 +187,6 @@ class _Gen:
         self.params_used: set[int] = set()
         self.consts: list[str] = []  # factory lines: values of ports without edges
         self.const_prefix = const_prefix
-
-    def new_tmp(self) -> str:
-        self.tmp += 1
-        return f"t{self.tmp}"
 
     def value(self, slot: int) -> str:
         return self.names.get(slot, f"s{slot}")
@@ -151,42 +213,10 @@ class _Gen:
         return self.merge_expr(port)
 
     def merge_expr(self, port: PortPlan) -> str:
-        b, d = self.p(port.bias), self.p(port.default)
-        es = self.terms(port)
-        m = port.merge
-        if m == "SUM":
-            return " + ".join([b, *es]) if es else f"{b} + {d}"
-        if m == "PRODUCT":
-            return " * ".join([b, *(f"({e})" for e in es)]) if es else f"{b} * {d}"
-        if m in ("MIN", "MAX"):
-            return f"_{m.lower()}({', '.join([b, *(es or [d])])})"
-        if m == "MEAN":
-            if not es:
-                return f"(0.0 + {d}) / 1.0 + {b}"
-            return f"(0.0 + {' + '.join(es)}) / {float(len(es))!r} + {b}"
-        if m == "MEDIAN":
-            if not es:
-                return f"{d} + {b}"
-            return f"_median(({', '.join(es)},)) + {b}"
-        if m == "NORM":
-            if not es:
-                return f"_sqrt({b} * {b} + {d} * {d})"
-            names = []
-            for e in es:
-                t = self.new_tmp()
-                self.lines.append(f"{t} = {e}")
-                names.append(f"{t} * {t}")
-            return f"_sqrt({' + '.join([f'{b} * {b}', *names])})"
-        if m == "WEIGHTED_SUM":
-            if not es:
-                return f"(0.0 + {d}) / 1.0 + {b}"
-            total, sum_w = self.new_tmp(), self.new_tmp()
-            weights = ["1.0"] if port.external is not None else []
-            weights += [self.p(w) for _, w in port.edges]
-            self.lines.append(f"{total} = 0.0 + {' + '.join(es)}")
-            self.lines.append(f"{sum_w} = 0.0 + {' + '.join(f'abs({w})' for w in weights)}")
-            return f"(({total} / {sum_w} + {b}) if {sum_w} > {_EPS} else {b})"
-        raise ValueError(f"unknown merge {m!r}")
+        return self.merge_terms(port, self.terms(port))
+
+    def emit(self, line: str) -> None:
+        self.lines.append(line)
 
     def f(self, name: str) -> str:
         """Name of helper ``name`` in this variant (safe helpers carry a ``_s`` suffix)."""

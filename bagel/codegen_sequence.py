@@ -27,7 +27,7 @@ import math
 
 import numpy as np
 
-from .codegen_scalar import _EPS, _RISKY, _SLOPE, _Gen, _guard, _median
+from .codegen_scalar import _EPS, _RISKY, _SLOPE, _Gen, _guard, _median, _MergeCode
 from .codegen_scalar import _FUNCS as _SCALAR_FUNCS
 from .dataflow import Dataflow, analyse
 from .plan import OpPlan, Plan, PortPlan
@@ -140,7 +140,7 @@ _VEC_UNARY = {"SIN": "_vsin", "COS": "_vcos", "TAN": "_vtan", "ASIN": "_vasin", 
 _VEC_BINARY = {"ATAN2": "_vatan2", "POW": "_vpow", "MOD": "_vfmod"}
 
 
-class _VectorGen:
+class _VectorGen(_MergeCode):
     """Expressions on whole sequences (or constants) for the operations outside blocks.
 
     A ``>0`` or ``==0`` node choosing between two constants gives a *select*: a mask
@@ -149,6 +149,9 @@ class _VectorGen:
     exactly, element by element), so a CPG's ``1 / width ** 2`` costs one ``where`` per step
     instead of one ``pow``. A select becomes a sequence when something else reads it.
     """
+
+    prefix = "_v"
+    abs_name = "_vfabs"
 
     def __init__(self, ops: list[OpPlan], flow: Dataflow) -> None:
         self.ops = ops
@@ -164,10 +167,6 @@ class _VectorGen:
         self.params_used: set[int] = set()
         self.tmp = 0
         self.state_index = {s: j for j, s in enumerate(flow.state)}
-
-    def new_tmp(self) -> str:
-        self.tmp += 1
-        return f"t{self.tmp}"
 
     def p(self, index: int) -> str:
         self.params_used.add(index)
@@ -212,42 +211,13 @@ class _VectorGen:
 
     def merge(self, k: int, port: PortPlan) -> str:
         """Expression of one port's merged value (the order of operations of codegen_scalar)."""
-        b, d = self.p(port.bias), self.p(port.default)
-        es = self.terms(k, port)
-        m = port.merge
-        if m == "SUM":
-            return " + ".join([b, *es]) if es else f"{b} + {d}"
-        if m == "PRODUCT":
-            return " * ".join([b, *(f"({e})" for e in es)]) if es else f"{b} * {d}"
-        if m in ("MIN", "MAX"):
-            return f"_v{m.lower()}({', '.join([b, *(es or [d])])})"
-        if m == "MEAN":
-            if not es:
-                return f"(0.0 + {d}) / 1.0 + {b}"
-            return f"(0.0 + {' + '.join(es)}) / {float(len(es))!r} + {b}"
-        if m == "MEDIAN":
-            if not es:
-                return f"{d} + {b}"
-            return f"_vmedian(({', '.join(es)},)) + {b}"
-        if m == "NORM":
-            if not es:
-                return f"_vsqrt({b} * {b} + {d} * {d})"
-            names = []
-            for e in es:
-                t = self.new_tmp()
-                self.into.append(f"{t} = {e}")
-                names.append(f"{t} * {t}")
-            return f"_vsqrt({' + '.join([f'{b} * {b}', *names])})"
-        if m == "WEIGHTED_SUM":
-            if not es:
-                return f"(0.0 + {d}) / 1.0 + {b}"
-            total, sum_w = self.new_tmp(), self.new_tmp()
-            weights = ["1.0"] if port.external is not None else []
-            weights += [self.p(w) for _, w in port.edges]
-            self.into.append(f"{total} = 0.0 + {' + '.join(es)}")
-            self.into.append(f"{sum_w} = 0.0 + {' + '.join(f'_vfabs({w})' for w in weights)}")
-            return f"_vwhere({sum_w} > {_EPS}, _vdiv({total}, {sum_w}) + {b}, {b})"
-        raise ValueError(f"unknown merge {m!r}")
+        return self.merge_terms(port, self.terms(k, port))
+
+    def emit(self, line: str) -> None:
+        self.into.append(line)
+
+    def weighted_value(self, total: str, sum_w: str, b: str) -> str:
+        return f"_vwhere({sum_w} > {_EPS}, _vdiv({total}, {sum_w}) + {b}, {b})"
 
     def mask(self, kind: str, a: str) -> str:
         return f"{a} > 0.0" if kind == ">0" else f"_vfabs({a}) < {_EPS}"
