@@ -78,6 +78,11 @@ def _rosenbrock(z: np.ndarray) -> np.ndarray:
     return 100.0 * (z[:-1] ** 2 - z[1:]) ** 2 + (z[:-1] - 1.0) ** 2
 
 
+def _conditioned(outer: np.ndarray, alpha: float, inner: np.ndarray) -> np.ndarray:
+    """``outer @ Lambda^alpha @ inner`` of two rotations, shape (n_dims, n_dims)."""
+    return outer @ (lambda_diag(len(inner), alpha)[:, None] * inner)
+
+
 # -- base class -------------------------------------------------------------------
 class BBOBFunction:
     """Base of the BBOB functions (maximisation form).
@@ -124,6 +129,17 @@ class BBOBFunction:
         if x_opt_offset is not None:
             x = x - np.asarray(x_opt_offset, dtype=float)
         return self.f_opt - float(self._raw(x))
+
+    def _draw_rotations(self) -> None:
+        """Draw the rotations ``R`` and then ``Q`` from the instance's generator."""
+        self.R = generate_rotation(self.rng, self.n_dims)
+        self.Q = generate_rotation(self.rng, self.n_dims)
+
+    def _rotated_rosenbrock(self) -> None:
+        """Scale, rotation and optimum of f9 and f19: ``x_opt = R^T (0.5 / scale)``."""
+        self.scale = max(1.0, np.sqrt(self.n_dims) / 8.0)
+        self.R = generate_rotation(self.rng, self.n_dims)
+        self.x_opt = self.R.T @ np.full(self.n_dims, 0.5 / self.scale)
 
     def __call__(self, x) -> float:
         return self.feedback(x)
@@ -196,9 +212,8 @@ class AttractiveSector(BBOBFunction):
 
     def __init__(self, random_state, n_dims):
         super().__init__(random_state, n_dims)
-        self.R = generate_rotation(self.rng, n_dims)
-        self.Q = generate_rotation(self.rng, n_dims)
-        self.M = self.Q @ (lambda_diag(n_dims, 10.0)[:, None] * self.R)
+        self._draw_rotations()
+        self.M = _conditioned(self.Q, 10.0, self.R)
 
     def _raw(self, x):
         z = self.M @ (x - self.x_opt)
@@ -211,8 +226,7 @@ class StepEllipsoidal(BBOBFunction):
 
     def __init__(self, random_state, n_dims):
         super().__init__(random_state, n_dims)
-        self.R = generate_rotation(self.rng, n_dims)
-        self.Q = generate_rotation(self.rng, n_dims)
+        self._draw_rotations()
         self.M = lambda_diag(n_dims, 10.0)[:, None] * self.R
         self.scales = 100.0 ** _ramp(n_dims)
 
@@ -241,9 +255,7 @@ class RosenbrockRotated(BBOBFunction):
 
     def __init__(self, random_state, n_dims):
         super().__init__(random_state, n_dims)
-        self.scale = max(1.0, np.sqrt(n_dims) / 8.0)
-        self.R = generate_rotation(self.rng, n_dims)
-        self.x_opt = self.R.T @ np.full(n_dims, 0.5 / self.scale)
+        self._rotated_rosenbrock()
 
     def _raw(self, x):
         return np.sum(_rosenbrock(self.scale * (self.R @ x) + 0.5))
@@ -291,9 +303,8 @@ class SharpRidge(BBOBFunction):
 
     def __init__(self, random_state, n_dims):
         super().__init__(random_state, n_dims)
-        self.R = generate_rotation(self.rng, n_dims)
-        self.Q = generate_rotation(self.rng, n_dims)
-        self.M = self.Q @ (lambda_diag(n_dims, 10.0)[:, None] * self.R)
+        self._draw_rotations()
+        self.M = _conditioned(self.Q, 10.0, self.R)
 
     def _raw(self, x):
         z = self.M @ (x - self.x_opt)
@@ -318,9 +329,8 @@ class RastriginRotated(BBOBFunction):
 
     def __init__(self, random_state, n_dims):
         super().__init__(random_state, n_dims)
-        self.R = generate_rotation(self.rng, n_dims)
-        self.Q = generate_rotation(self.rng, n_dims)
-        self.M = self.R @ (lambda_diag(n_dims, 10.0)[:, None] * self.Q)
+        self._draw_rotations()
+        self.M = _conditioned(self.R, 10.0, self.Q)
 
     def _raw(self, x):
         return _rastrigin(self.M @ t_asy(t_osc(self.R @ (x - self.x_opt)), 0.2))
@@ -331,9 +341,8 @@ class Weierstrass(BBOBFunction):
 
     def __init__(self, random_state, n_dims):
         super().__init__(random_state, n_dims)
-        self.R = generate_rotation(self.rng, n_dims)
-        self.Q = generate_rotation(self.rng, n_dims)
-        self.M = self.R @ (lambda_diag(n_dims, 0.01)[:, None] * self.Q)
+        self._draw_rotations()
+        self.M = _conditioned(self.R, 0.01, self.Q)
         k = np.arange(12)
         self.amplitudes = 0.5**k
         self.frequencies = 3.0**k
@@ -352,8 +361,7 @@ class SchaffersF7(BBOBFunction):
 
     def __init__(self, random_state, n_dims):
         super().__init__(random_state, n_dims)
-        self.R = generate_rotation(self.rng, n_dims)
-        self.Q = generate_rotation(self.rng, n_dims)
+        self._draw_rotations()
         self.M = lambda_diag(n_dims, self.condition)[:, None] * self.Q
 
     def _raw(self, x):
@@ -375,9 +383,7 @@ class CompositeGriewankRosenbrockF8F2(BBOBFunction):
 
     def __init__(self, random_state, n_dims):
         super().__init__(random_state, n_dims)
-        self.scale = max(1.0, np.sqrt(n_dims) / 8.0)
-        self.R = generate_rotation(self.rng, n_dims)
-        self.x_opt = self.R.T @ np.full(n_dims, 0.5 / self.scale)
+        self._rotated_rosenbrock()
 
     def _raw(self, x):
         if self.n_dims < 2:
@@ -447,9 +453,8 @@ class Katsuura(BBOBFunction):
 
     def __init__(self, random_state, n_dims):
         super().__init__(random_state, n_dims)
-        self.R = generate_rotation(self.rng, n_dims)
-        self.Q = generate_rotation(self.rng, n_dims)
-        self.M = self.Q @ (lambda_diag(n_dims, 100.0)[:, None] * self.R)
+        self._draw_rotations()
+        self.M = _conditioned(self.Q, 100.0, self.R)
         self.powers_of_two = 2.0 ** np.arange(1, 33)
 
     def _raw(self, x):
@@ -466,9 +471,8 @@ class LunacekBiRastrigin(BBOBFunction):
 
     def __init__(self, random_state, n_dims):
         super().__init__(random_state, n_dims)
-        self.R = generate_rotation(self.rng, n_dims)
-        self.Q = generate_rotation(self.rng, n_dims)
-        self.M = self.Q @ (lambda_diag(n_dims, 100.0)[:, None] * self.R)
+        self._draw_rotations()
+        self.M = _conditioned(self.Q, 100.0, self.R)
         self.mu0 = 2.5
         self.s = 1.0 - 1.0 / (2.0 * np.sqrt(n_dims + 20.0) - 8.2)
         self.mu1 = -np.sqrt((self.mu0**2 - 1.0) / self.s)
