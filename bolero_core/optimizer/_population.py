@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from .base import BatchOptimizerMixin, Optimizer
-from .validation import check_feedback
+from .validation import check_bounds, check_covariance, check_feedback, check_random_state
 
 __all__ = ["PopulationOptimizer"]
 
@@ -56,6 +56,21 @@ class PopulationOptimizer(BatchOptimizerMixin, Optimizer):
     def _mean(self) -> np.ndarray:
         """Mean of the search distribution, shape (n_params,)."""
         raise NotImplementedError
+
+    # -- helpers of Gaussian search distributions -------------------------------
+    def _init_search(self, n_params: int) -> np.ndarray:
+        """Draw ``rng_``, check ``bounds_``; return the initial covariance, shape
+        (n_params, n_params): ``variance * covariance`` (for subclasses with the parameters
+        ``random_state``, ``bounds``, ``variance`` and ``covariance``)."""
+        self.rng_ = check_random_state(self.random_state)
+        self.bounds_ = check_bounds(self.bounds, n_params)
+        return float(self.variance) * check_covariance(self.covariance, n_params)
+
+    def _clip(self, samples: np.ndarray) -> np.ndarray:
+        """``samples`` (shape (n_samples, n_params)) clipped in place to ``bounds_``, if any."""
+        if self.bounds_ is not None:
+            np.clip(samples, self.bounds_[:, 0], self.bounds_[:, 1], out=samples)
+        return samples
 
     # -- common protocol ------------------------------------------------------
     def _start(self, initial_params: np.ndarray) -> None:

@@ -6,16 +6,8 @@ import itertools
 
 import numpy as np
 
-from ..representation.ul_policies import ContextTransformationPolicy, LinearGaussianPolicy
-from .base import ContextualOptimizer
-from .creps import _BestPolicy
-from .validation import (
-    check_context,
-    check_covariance,
-    check_feedback,
-    check_initial_params,
-    check_random_state,
-)
+from ._contextual import LinearPolicyOptimizer
+from .validation import check_covariance, check_feedback
 
 __all__ = ["CCMAESOptimizer"]
 
@@ -42,7 +34,7 @@ def _inv_sqrt(cov: np.ndarray) -> np.ndarray:
     return (eigvecs / np.sqrt(np.maximum(eigvals, np.finfo(float).eps))) @ eigvecs.T
 
 
-class CCMAESOptimizer(ContextualOptimizer):
+class CCMAESOptimizer(LinearPolicyOptimizer):
     """Contextual Covariance Matrix Adaptation Evolution Strategy.
 
     Learns ``pi(theta | s) = N(W phi(s), sigma^2 C)``. After each generation,
@@ -99,17 +91,11 @@ class CCMAESOptimizer(ContextualOptimizer):
 
     def init(self, n_params: int, n_context_dims: int) -> None:
         """Prepare for ``n_params`` parameters and ``n_context_dims`` context dimensions."""
-        x0 = check_initial_params(self.initial_params, n_params)
-        if int(n_context_dims) <= 0:
-            raise ValueError(f"n_context_dims must be positive, got {n_context_dims}")
-        self.rng_ = check_random_state(self.random_state)
-        self.n_params_ = n = n_params
-        self.n_context_dims_ = k = int(n_context_dims)
+        x0 = self._start(n_params, n_context_dims)
+        n, k = self.n_params_, self.n_context_dims_
         self.cov_ = check_covariance(self.covariance, n)
         self.var_ = float(self.variance)
-        self.policy_ = ContextTransformationPolicy(
-            LinearGaussianPolicy, n, k, context_transformation=self.context_features or "affine",
-            mean=x0, gamma=self.gamma, random_state=self.rng_)
+        self.policy_ = self._new_policy(x0)
         self.policy_.Sigma = self.var_ * self.cov_
         n_total = n + k
         lam = self.n_samples_per_update or (4 + int(3 * np.log(n_total))) * (1 + 2 * k)
@@ -135,32 +121,13 @@ class CCMAESOptimizer(ContextualOptimizer):
         self.history_theta_: list[np.ndarray] = []
         self.history_R_: list[float] = []
         self.history_s_: list[np.ndarray] = []
-        self.context_ = None
-        self.params_ = None
-        self.it_ = 0
-
-    def get_desired_context(self) -> None:
-        """C-CMA-ES does not choose contexts."""
-        return None
-
-    def set_context(self, context) -> None:
-        """Context of the next evaluation, shape (n_context_dims,)."""
-        self.context_ = check_context(context, self.n_context_dims_)
 
     def _policy_output(self, context, explore: bool) -> np.ndarray:
         return np.asarray(self.policy_(context, explore=explore), dtype=float)
 
-    def get_next_parameters(self, params: np.ndarray, explore: bool = True) -> None:
-        """Write parameters for the current context into ``params``, shape (n_params,)."""
-        if self.context_ is None:
-            raise RuntimeError("set_context(context) must be called before get_next_parameters")
-        self.params_ = self._policy_output(self.context_, explore)
-        params[:] = self.params_
-
     def set_evaluation_feedback(self, feedbacks) -> None:
         """Report the rewards of the last parameters (summed)."""
-        if self.params_ is None:
-            raise RuntimeError("get_next_parameters must be called before set_evaluation_feedback")
+        self._check_asked()
         self.history_theta_.append(self.params_)
         self.history_R_.append(check_feedback(feedbacks, compute_sum=True))
         self.history_s_.append(self.context_)
@@ -205,10 +172,6 @@ class CCMAESOptimizer(ContextualOptimizer):
         self.var_ *= np.exp(min(0.6, log_step)) ** 2
         self.invsqrt_cov_ = _inv_sqrt(self.cov_)
         self.policy_.Sigma = self.var_ * self.cov_
-
-    def best_policy(self) -> _BestPolicy:
-        """The current upper-level policy: ``policy(context, explore=False) -> params``."""
-        return _BestPolicy(self)
 
     def is_behavior_learning_done(self) -> bool:
         """C-CMA-ES has no stop criterion here; the budget decides."""

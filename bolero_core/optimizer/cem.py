@@ -7,7 +7,7 @@ import numpy as np
 from ._population import PopulationOptimizer
 from ._weighted import gaussian_samples
 from .cmaes import default_population_size
-from .validation import check_bounds, check_covariance, check_initial_params, check_random_state
+from .validation import check_initial_params
 
 __all__ = ["CEMOptimizer"]
 
@@ -79,20 +79,16 @@ class CEMOptimizer(PopulationOptimizer):
         x0 = check_initial_params(self.initial_params, n_params)
         if not 0.0 < self.elite_frac < 1.0:
             raise ValueError(f"Elite fraction should be in (0.0, 1.0), got {self.elite_frac}")
-        self.rng_ = check_random_state(self.random_state)
-        self.bounds_ = check_bounds(self.bounds, n_params)
+        self.cov_ = self._init_search(n_params)
         self.mean_ = x0.copy()
-        self.cov_ = float(self.variance) * check_covariance(self.covariance, n_params)
         self.n_samples_per_update_ = int(self.n_samples_per_update
                                          or default_population_size(n_params))
         self.n_elite_ = max(1, int(self.n_samples_per_update_ * self.elite_frac))
         self._start(x0)
 
     def _sample_population(self) -> np.ndarray:
-        samples = gaussian_samples(self.rng_, self.mean_, self.cov_, self.n_samples_per_update_)
-        if self.bounds_ is not None:
-            np.clip(samples, self.bounds_[:, 0], self.bounds_[:, 1], out=samples)
-        return samples
+        return self._clip(gaussian_samples(self.rng_, self.mean_, self.cov_,
+                                           self.n_samples_per_update_))
 
     def _update(self, samples: np.ndarray, rewards: np.ndarray) -> None:
         elite = samples[np.argsort(-rewards)[:self.n_elite_]]

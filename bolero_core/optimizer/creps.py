@@ -8,16 +8,11 @@ import numpy as np
 from scipy.optimize import minimize
 from scipy.special import logsumexp
 
-from ..representation.ul_policies import ContextTransformationPolicy, LinearGaussianPolicy
-from .base import ContextualOptimizer
-from .validation import (
-    check_bounds,
-    check_context,
-    check_covariance,
-    check_feedback,
-    check_initial_params,
-    check_random_state,
+from ._contextual import (
+    LinearPolicyOptimizer,
+    _BestPolicy,  # noqa: F401 - its old home, named in existing pickles
 )
+from .validation import check_bounds, check_covariance, check_feedback
 
 __all__ = ["CREPSOptimizer", "solve_dual_contextual_reps"]
 
@@ -73,7 +68,7 @@ def solve_dual_contextual_reps(S, R, epsilon: float, min_eta: float
     return d / d.sum(), eta, nu
 
 
-class CREPSOptimizer(ContextualOptimizer):
+class CREPSOptimizer(LinearPolicyOptimizer):
     """Contextual REPS (Kupcsik et al., 2017) with a linear Gaussian upper-level policy.
 
     Learns ``pi(theta | s) = N(W phi(s), Sigma)``; every ``train_freq``
@@ -136,34 +131,15 @@ class CREPSOptimizer(ContextualOptimizer):
 
     def init(self, n_params: int, n_context_dims: int) -> None:
         """Prepare for ``n_params`` parameters and ``n_context_dims`` context dimensions."""
-        x0 = check_initial_params(self.initial_params, n_params)
-        if int(n_context_dims) <= 0:
-            raise ValueError(f"n_context_dims must be positive, got {n_context_dims}")
-        self.rng_ = check_random_state(self.random_state)
-        self.n_params_ = n_params
-        self.n_context_dims_ = int(n_context_dims)
+        x0 = self._start(n_params, n_context_dims)
         self.bounds_ = check_bounds(self.bounds, n_params)
-        self.policy_ = ContextTransformationPolicy(
-            LinearGaussianPolicy, n_params, self.n_context_dims_,
-            context_transformation=self.context_features or "affine",
-            mean=x0, gamma=self.gamma, random_state=self.rng_)
+        self.policy_ = self._new_policy(x0)
         self.policy_.Sigma = float(self.variance) * check_covariance(self.covariance, n_params)
         maxlen = int(self.n_samples_per_update)
         self.history_theta_ = deque(maxlen=maxlen)
         self.history_R_ = deque(maxlen=maxlen)
         self.history_phi_s_ = deque(maxlen=maxlen)
         self.weights_ = np.zeros(0)
-        self.context_ = None
-        self.params_ = None
-        self.it_ = 0
-
-    def get_desired_context(self) -> None:
-        """C-REPS does not choose contexts."""
-        return None
-
-    def set_context(self, context) -> None:
-        """Context of the next evaluation, shape (n_context_dims,)."""
-        self.context_ = check_context(context, self.n_context_dims_)
 
     def _policy_output(self, context, explore: bool) -> np.ndarray:
         params = np.asarray(self.policy_(context, explore=explore), dtype=float)
@@ -171,17 +147,9 @@ class CREPSOptimizer(ContextualOptimizer):
             params = np.clip(params, self.bounds_[:, 0], self.bounds_[:, 1])
         return params
 
-    def get_next_parameters(self, params: np.ndarray, explore: bool = True) -> None:
-        """Write parameters for the current context into ``params``, shape (n_params,)."""
-        if self.context_ is None:
-            raise RuntimeError("set_context(context) must be called before get_next_parameters")
-        self.params_ = self._policy_output(self.context_, explore)
-        params[:] = self.params_
-
     def set_evaluation_feedback(self, feedbacks) -> None:
         """Report the rewards of the last parameters (summed)."""
-        if self.params_ is None:
-            raise RuntimeError("get_next_parameters must be called before set_evaluation_feedback")
+        self._check_asked()
         self.history_theta_.append(self.params_)
         self.history_R_.append(check_feedback(feedbacks, compute_sum=True))
         self.history_phi_s_.append(self.policy_.transform_context(self.context_))
@@ -193,21 +161,7 @@ class CREPSOptimizer(ContextualOptimizer):
             self.policy_.fit(phi_s, np.asarray(self.history_theta_), self.weights_,
                              context_transform=False)
 
-    def best_policy(self) -> _BestPolicy:
-        """The current upper-level policy: ``policy(context, explore=False) -> params``."""
-        return _BestPolicy(self)
-
     def is_behavior_learning_done(self) -> bool:
         """C-REPS has no stop criterion; the budget decides."""
         return False
 
-
-class _BestPolicy:
-    """Callable view of a contextual optimizer's policy (the mean unless ``explore``)."""
-
-    def __init__(self, optimizer: CREPSOptimizer) -> None:
-        self.optimizer = optimizer
-
-    def __call__(self, context, explore: bool = False) -> np.ndarray:
-        context = check_context(context, self.optimizer.n_context_dims_)
-        return self.optimizer._policy_output(context, explore)

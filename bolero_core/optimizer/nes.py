@@ -6,7 +6,7 @@ import numpy as np
 
 from ._population import PopulationOptimizer
 from .cmaes import default_population_size
-from .validation import check_bounds, check_covariance, check_initial_params, check_random_state
+from .validation import check_initial_params
 
 __all__ = ["XNESOptimizer"]
 
@@ -73,9 +73,7 @@ class XNESOptimizer(PopulationOptimizer):
     def init(self, n_params: int) -> None:
         """Prepare for ``n_params`` parameters."""
         x0 = check_initial_params(self.initial_params, n_params)
-        self.rng_ = check_random_state(self.random_state)
-        self.bounds_ = check_bounds(self.bounds, n_params)
-        cov = float(self.variance) * check_covariance(self.covariance, n_params)
+        cov = self._init_search(n_params)
         try:
             self.A_ = np.linalg.cholesky(cov)
         except np.linalg.LinAlgError as exc:
@@ -91,10 +89,7 @@ class XNESOptimizer(PopulationOptimizer):
 
     def _sample_population(self) -> np.ndarray:
         self.noise_ = self.rng_.standard_normal((self.n_samples_per_update_, len(self.mean_)))
-        samples = self.mean_ + self.noise_ @ self.A_.T
-        if self.bounds_ is not None:
-            np.clip(samples, self.bounds_[:, 0], self.bounds_[:, 1], out=samples)
-        return samples
+        return self._clip(self.mean_ + self.noise_ @ self.A_.T)
 
     def _update(self, samples: np.ndarray, rewards: np.ndarray) -> None:
         u = self.utilities_[np.argsort(np.argsort(rewards))]

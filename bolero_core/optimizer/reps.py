@@ -10,7 +10,7 @@ from scipy.special import logsumexp
 
 from ._population import PopulationOptimizer
 from ._weighted import gaussian_samples, weighted_mean_and_covariance
-from .validation import check_bounds, check_covariance, check_initial_params, check_random_state
+from .validation import check_initial_params
 
 __all__ = ["REPSOptimizer", "solve_dual_reps"]
 
@@ -130,19 +130,14 @@ class REPSOptimizer(PopulationOptimizer):
             raise ValueError("train_freq must be >= 1 and n_samples_per_update >= 2")
         if not self.epsilon > 0:
             raise ValueError(f"epsilon must be positive, got {self.epsilon}")
-        self.rng_ = check_random_state(self.random_state)
-        self.bounds_ = check_bounds(self.bounds, n_params)
+        self.cov_ = self._init_search(n_params)
         self.mean_ = x0.copy()
-        self.cov_ = float(self.variance) * check_covariance(self.covariance, n_params)
         self.history_theta_ = deque(maxlen=int(self.n_samples_per_update))
         self.history_R_ = deque(maxlen=int(self.n_samples_per_update))
         self._start(x0)
 
     def _sample_population(self) -> np.ndarray:
-        samples = gaussian_samples(self.rng_, self.mean_, self.cov_, int(self.train_freq))
-        if self.bounds_ is not None:
-            np.clip(samples, self.bounds_[:, 0], self.bounds_[:, 1], out=samples)
-        return samples
+        return self._clip(gaussian_samples(self.rng_, self.mean_, self.cov_, int(self.train_freq)))
 
     def _update(self, samples: np.ndarray, rewards: np.ndarray) -> None:
         self.history_theta_.extend(samples)

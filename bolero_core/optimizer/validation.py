@@ -6,9 +6,10 @@ Each ``check_*`` helper coerces its input, validates it and returns it; none use
 
 from __future__ import annotations
 
-import numbers
-
 import numpy as np
+
+# one seed check for the whole package (its errors are BoleroErrors, ValueErrors)
+from ..representation.validation import check_random_state
 
 __all__ = [
     "check_random_state",
@@ -18,30 +19,6 @@ __all__ = [
     "check_bounds",
     "check_context",
 ]
-
-
-def check_random_state(random_state: int | np.random.Generator | None) -> np.random.Generator:
-    """Turn a seed into a :class:`numpy.random.Generator`.
-
-    Parameters
-    ----------
-    random_state : int, Generator or None
-        A seed, a generator (returned as is, so callers share its stream) or
-        ``None`` for fresh entropy from the operating system.
-
-    Returns
-    -------
-    rng : Generator
-        The random number generator to draw from.
-    """
-    if isinstance(random_state, np.random.Generator):
-        return random_state
-    if random_state is None or isinstance(random_state, numbers.Integral | np.integer):
-        return np.random.default_rng(random_state)
-    if isinstance(random_state, np.random.SeedSequence):
-        return np.random.default_rng(random_state)
-    raise ValueError(
-        f"random_state must be an int, a numpy.random.Generator or None, got {random_state!r}")
 
 
 def check_feedback(feedback, compute_sum: bool = True) -> float | np.ndarray:
