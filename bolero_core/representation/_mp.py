@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import importlib
+from collections.abc import Sequence
 from pathlib import Path
 from types import ModuleType
 
@@ -10,11 +11,19 @@ import numpy as np
 import yaml
 
 from ..errors import BoleroError
+from .validation import check_meta_parameter_keys, check_vector
 
 __all__ = [
     "import_movement_primitives",
     "n_steps_for",
+    "set_dmp_timing",
     "demonstrations",
+    "one_demonstration",
+    "store_meta_parameters",
+    "restore_meta_parameters",
+    "check_meta_vectors",
+    "open_loop",
+    "StateLayout",
     "write_yaml",
     "read_yaml",
 ]
@@ -40,6 +49,14 @@ def n_steps_for(execution_time: float, dt: float) -> int:
     return int(np.floor(execution_time / dt + 1e-6)) + 1
 
 
+def set_dmp_timing(dmp, execution_time: float, dt: float) -> int:
+    """Give ``dmp`` the behaviour's ``execution_time`` and ``dt`` (s); return its step count."""
+    if dmp.execution_time_ != execution_time:
+        dmp.execution_time_ = execution_time
+    dmp.dt_ = dt
+    return n_steps_for(execution_time, dt)
+
+
 def demonstrations(X, n_task_dims: int) -> np.ndarray:
     """Demonstrations as an array of shape (n_demos, n_steps, n_task_dims).
 
@@ -60,6 +77,108 @@ def demonstrations(X, n_task_dims: int) -> np.ndarray:
             )
         return np.ascontiguousarray(X.transpose(2, 1, 0))
     raise BoleroError(f"expected a 2-D or 3-D array of demonstrations, got shape {X.shape}")
+
+
+def one_demonstration(X, n_task_dims: int) -> np.ndarray:
+    """The single demonstration a DMP imitates, shape (n_steps, n_task_dims)."""
+    demos = demonstrations(X, n_task_dims)
+    if len(demos) != 1:
+        raise BoleroError(f"a DMP imitates one demonstration, got {len(demos)}")
+    return demos[0]
+
+
+def store_meta_parameters(behavior, keys: Sequence[str], values: Sequence,
+                          permitted: Sequence[str], owner: str, none_unsets: bool = True) -> None:
+    """Check ``keys`` against ``permitted`` and set them as attributes of ``behavior``.
+
+    ``execution_time`` becomes a float (s), every other value a float array (or, with
+    ``none_unsets``, None for None); ``owner`` names the behaviour in the error message.
+    """
+    keys = list(keys)
+    check_meta_parameter_keys(keys, permitted, owner)
+    for key, value in zip(keys, values, strict=True):
+        if key == "execution_time":
+            behavior.execution_time = float(value)
+        elif value is None and none_unsets:
+            setattr(behavior, key, None)
+        else:
+            setattr(behavior, key, np.array(value, dtype=float))
+
+
+def restore_meta_parameters(behavior, model: dict, keys: Sequence[str],
+                            overwrite: bool = False) -> None:
+    """Set the meta-parameters stored in a model file on ``behavior``.
+
+    Only those not already set (None) unless ``overwrite``.
+    """
+    stored = model.get("meta_parameters", {}) or {}
+    for key in keys:
+        if stored.get(key) is not None and (overwrite or getattr(behavior, key) is None):
+            setattr(behavior, key, np.asarray(stored[key], dtype=float))
+
+
+def check_meta_vectors(behavior, keys: Sequence[str], n: int) -> None:
+    """Check that the meta-parameters ``keys`` of ``behavior`` that are set have length ``n``."""
+    for key in keys:
+        value = getattr(behavior, key)
+        if value is not None:
+            setattr(behavior, key, check_vector(value, key, n))
+
+
+def open_loop(behavior, state: np.ndarray) -> np.ndarray:
+    """Run ``behavior`` from its start with perfect tracking (its outputs are its next
+    inputs), from ``state``; return the outputs, shape (n_steps, len(state))."""
+    behavior.reset()
+    rows = []
+    while behavior.can_step():
+        behavior.set_inputs(state)
+        behavior.step()
+        behavior.get_outputs(state)
+        rows.append(state.copy())
+    behavior.reset()
+    return np.asarray(rows)
+
+
+class StateLayout:
+    """Mixin of the DMP behaviours that read and write BOLeRo's state layout (positions,
+    velocities, accelerations of ``n_task_dims`` dimensions) and integrate from the state
+    the environment reports.
+
+    Uses ``n_task_dims``, ``dt`` (s) and the state arrays ``last_y_``, ``last_yd_`` (reported)
+    and ``y_``, ``yd_``, ``ydd_`` (desired), each shape (n_task_dims,).
+    """
+
+    def get_outputs(self, outputs: np.ndarray) -> None:
+        """Desired state, shape (3 * n_task_dims,): positions, velocities, accelerations."""
+        n = self.n_task_dims
+        outputs[:n] = self.y_
+        outputs[n : 2 * n] = self.yd_
+        outputs[2 * n : 3 * n] = self.ydd_
+
+    def _integrate(self, dmp, t: float) -> None:
+        """Desired state one step after time ``t`` (s) of ``dmp``, from the reported state."""
+        dmp.t = t
+        dmp.current_y = self.last_y_.copy()
+        dmp.current_yd = self.last_yd_.copy()
+        dmp.initialized = True
+        y, yd = dmp.step(self.last_y_, self.last_yd_)
+        self.ydd_[:] = (yd - self.last_yd_) / self.dt
+        self.y_[:] = y
+        self.yd_[:] = yd
+
+    def _hold(self) -> None:
+        """After the movement: hold the reported position at rest."""
+        self.y_[:] = self.last_y_
+        self.yd_[:] = 0.0
+        self.ydd_[:] = 0.0
+
+    def _open_loop_from(self, start: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Positions, velocities, accelerations of :func:`open_loop` from ``start`` at rest."""
+        n = self.n_task_dims
+        state = np.zeros(3 * n)
+        state[:n] = start
+        rows = open_loop(self, state)
+        return rows[:, :n], rows[:, n : 2 * n], rows[:, 2 * n :]
 
 
 def _plain(value):

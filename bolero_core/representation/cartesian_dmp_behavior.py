@@ -8,9 +8,18 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import BoleroError
-from ._mp import demonstrations, import_movement_primitives, n_steps_for, read_yaml, write_yaml
+from ._mp import (
+    import_movement_primitives,
+    one_demonstration,
+    open_loop,
+    read_yaml,
+    restore_meta_parameters,
+    set_dmp_timing,
+    store_meta_parameters,
+    write_yaml,
+)
 from .base import BlackBoxBehavior
-from .validation import check_meta_parameter_keys, check_vector
+from .validation import check_vector
 
 __all__ = ["CartesianDMPBehavior", "PERMITTED_CSDMP_METAPARAMETERS"]
 
@@ -106,10 +115,7 @@ class CartesianDMPBehavior(BlackBoxBehavior):
         )
         if model is not None:
             self.dmp_.set_weights(weights.ravel())
-            stored = model.get("meta_parameters", {}) or {}
-            for key in ("x0", "g", "q0", "qg"):
-                if stored.get(key) is not None:
-                    setattr(self, key, np.asarray(stored[key], dtype=float))
+            restore_meta_parameters(self, model, ("x0", "g", "q0", "qg"), overwrite=True)
         self._configure()
         self.reset()
 
@@ -121,20 +127,12 @@ class CartesianDMPBehavior(BlackBoxBehavior):
         self.dmp_.configure(
             start_y=np.hstack((self.x0, self.q0)), goal_y=np.hstack((self.g, self.qg))
         )
-        if self.dmp_.execution_time_ != self.execution_time:
-            self.dmp_.execution_time_ = self.execution_time
-        self.dmp_.dt_ = self.dt
-        self.n_steps_ = n_steps_for(self.execution_time, self.dt)
+        self.n_steps_ = set_dmp_timing(self.dmp_, self.execution_time, self.dt)
 
     def set_meta_parameters(self, keys: Sequence[str], meta_parameters: Sequence) -> None:
         """Set ``x0``, ``g`` (shape (3,)), ``q0``, ``qg`` (shape (4,)) or ``execution_time``."""
-        keys = list(keys)
-        check_meta_parameter_keys(keys, PERMITTED_CSDMP_METAPARAMETERS, "CartesianDMPBehavior")
-        for key, value in zip(keys, meta_parameters, strict=True):
-            if key == "execution_time":
-                self.execution_time = float(value)
-            else:
-                setattr(self, key, np.array(value, dtype=float))
+        store_meta_parameters(self, keys, meta_parameters, PERMITTED_CSDMP_METAPARAMETERS,
+                              "CartesianDMPBehavior", none_unsets=False)
         if self.dmp_ is not None:
             self._configure()
 
@@ -202,10 +200,7 @@ class CartesianDMPBehavior(BlackBoxBehavior):
         -----
         Start and goal are set to the demonstration's.
         """
-        demos = demonstrations(X, 7)
-        if len(demos) != 1:
-            raise BoleroError(f"a DMP imitates one demonstration, got {len(demos)}")
-        Y = demos[0].copy()
+        Y = one_demonstration(X, 7).copy()
         Y[:, 3:] /= np.linalg.norm(Y[:, 3:], axis=1, keepdims=True)
         T = np.linspace(0.0, self.execution_time, len(Y))
         self.dmp_.imitate(
@@ -218,16 +213,7 @@ class CartesianDMPBehavior(BlackBoxBehavior):
 
     def trajectory(self) -> np.ndarray:
         """Poses of the open-loop movement, shape (n_steps, 7)."""
-        pose = np.hstack((self.x0, self.q0))
-        self.reset()
-        rows = []
-        while self.can_step():
-            self.set_inputs(pose)
-            self.step()
-            self.get_outputs(pose)
-            rows.append(pose.copy())
-        self.reset()
-        return np.asarray(rows)
+        return open_loop(self, np.hstack((self.x0, self.q0)))
 
     def save(self, filename: str | Path) -> None:
         """Write the model and its meta-parameters to a YAML file."""

@@ -16,14 +16,18 @@ import numpy as np
 
 from ..errors import BoleroError
 from ._mp import (
-    demonstrations,
+    StateLayout,
+    check_meta_vectors,
     import_movement_primitives,
-    n_steps_for,
+    one_demonstration,
     read_yaml,
+    restore_meta_parameters,
+    set_dmp_timing,
+    store_meta_parameters,
     write_yaml,
 )
 from .base import BlackBoxBehavior
-from .validation import check_meta_parameter_keys, check_vector
+from .validation import check_vector
 
 __all__ = ["DMPBehavior", "PERMITTED_DMP_METAPARAMETERS"]
 
@@ -31,7 +35,7 @@ PERMITTED_DMP_METAPARAMETERS = ("x0", "g", "gd", "execution_time")
 _MODEL_KEYS = ("cs_execution_time", "cs_dt", "ts_alpha_z", "ts_beta_z", "ft_weights")
 
 
-class DMPBehavior(BlackBoxBehavior):
+class DMPBehavior(StateLayout, BlackBoxBehavior):
     """Dynamical movement primitive whose forcing-term weights are the parameters.
 
     The DMP integrates from the state the environment reports (closed loop, as
@@ -142,10 +146,7 @@ class DMPBehavior(BlackBoxBehavior):
             if "rbf_centers" in model:
                 self.dmp_.forcing_term.centers[:] = model["rbf_centers"]
                 self.dmp_.forcing_term.widths[:] = model["rbf_widths"]
-            stored = model.get("meta_parameters", {}) or {}
-            for key in ("x0", "g", "gd"):
-                if stored.get(key) is not None and getattr(self, key) is None:
-                    setattr(self, key, np.asarray(stored[key], dtype=float))
+            restore_meta_parameters(self, model, ("x0", "g", "gd"))
         self._configure()
         self.reset()
 
@@ -173,10 +174,7 @@ class DMPBehavior(BlackBoxBehavior):
     def _configure(self) -> None:
         """Hand the meta-parameters to the movement primitive."""
         n = self.n_task_dims
-        for key in ("x0", "g", "gd"):
-            value = getattr(self, key)
-            if value is not None:
-                setattr(self, key, check_vector(value, key, n))
+        check_meta_vectors(self, ("x0", "g", "gd"), n)
         if self.gd is not None and np.any(self.gd != 0) and not self.final_velocity:
             raise BoleroError(
                 "a goal velocity 'gd' needs DMPBehavior(final_velocity=True)"
@@ -186,10 +184,7 @@ class DMPBehavior(BlackBoxBehavior):
             goal_y=np.zeros(n) if self.g is None else self.g.copy(),
             goal_yd=np.zeros(n) if self.gd is None else self.gd.copy(),
         )
-        if self.dmp_.execution_time_ != self.execution_time:
-            self.dmp_.execution_time_ = self.execution_time
-        self.dmp_.dt_ = self.dt
-        self.n_steps_ = n_steps_for(self.execution_time, self.dt)
+        self.n_steps_ = set_dmp_timing(self.dmp_, self.execution_time, self.dt)
 
     # -- behaviour interface ------------------------------------------------------------
 
@@ -198,13 +193,8 @@ class DMPBehavior(BlackBoxBehavior):
 
         May be called before :meth:`init`; the values are applied there.
         """
-        keys = list(keys)
-        check_meta_parameter_keys(keys, PERMITTED_DMP_METAPARAMETERS, "DMPBehavior")
-        for key, value in zip(keys, meta_parameters, strict=True):
-            if key == "execution_time":
-                self.execution_time = float(value)
-            else:
-                setattr(self, key, None if value is None else np.array(value, dtype=float))
+        store_meta_parameters(self, keys, meta_parameters, PERMITTED_DMP_METAPARAMETERS,
+                              "DMPBehavior")
         if self.dmp_ is not None:
             self._configure()
 
@@ -217,13 +207,6 @@ class DMPBehavior(BlackBoxBehavior):
             self.x0 = self.last_y_.copy()
             self._configure()
 
-    def get_outputs(self, outputs: np.ndarray) -> None:
-        """Desired state, shape (3 * n_task_dims,): positions, velocities, accelerations."""
-        n = self.n_task_dims
-        outputs[:n] = self.y_
-        outputs[n : 2 * n] = self.yd_
-        outputs[2 * n : 3 * n] = self.ydd_
-
     def step(self) -> None:
         """Integrate from the last inputs to the next time step."""
         k = self.step_index_
@@ -232,18 +215,9 @@ class DMPBehavior(BlackBoxBehavior):
             self.yd_[:] = self.dmp_.start_yd
             self.ydd_[:] = self.dmp_.start_ydd
         elif k < self.n_steps_:
-            self.dmp_.t = (k - 1) * self.dt
-            self.dmp_.current_y = self.last_y_.copy()
-            self.dmp_.current_yd = self.last_yd_.copy()
-            self.dmp_.initialized = True
-            y, yd = self.dmp_.step(self.last_y_, self.last_yd_)
-            self.ydd_[:] = (yd - self.last_yd_) / self.dt
-            self.y_[:] = y
-            self.yd_[:] = yd
+            self._integrate(self.dmp_, (k - 1) * self.dt)
         else:
-            self.y_[:] = self.last_y_
-            self.yd_[:] = 0.0
-            self.ydd_[:] = 0.0
+            self._hold()
         self.step_index_ = k + 1
 
     def can_step(self) -> bool:
@@ -296,10 +270,7 @@ class DMPBehavior(BlackBoxBehavior):
         Start and goal default to the demonstration's when they were not set as
         meta-parameters.
         """
-        demos = demonstrations(X, self.n_task_dims)
-        if len(demos) != 1:
-            raise BoleroError(f"a DMP imitates one demonstration, got {len(demos)}")
-        Y = demos[0]
+        Y = one_demonstration(X, self.n_task_dims)
         T = np.linspace(0.0, self.execution_time, len(Y))
         if self.final_velocity:
             self.dmp_.imitate(T, Y, regularization_coefficient=alpha)
@@ -324,19 +295,7 @@ class DMPBehavior(BlackBoxBehavior):
         X, Xd, Xdd : array, shape (n_steps, n_task_dims)
             Positions, velocities and accelerations at ``0, dt, ..., execution_time``.
         """
-        n = self.n_task_dims
-        state = np.zeros(3 * n)
-        state[:n] = self.dmp_.start_y
-        self.reset()
-        rows = []
-        while self.can_step():
-            self.set_inputs(state)
-            self.step()
-            self.get_outputs(state)
-            rows.append(state.copy())
-        self.reset()
-        rows = np.asarray(rows)
-        return rows[:, :n], rows[:, n : 2 * n], rows[:, 2 * n :]
+        return self._open_loop_from(self.dmp_.start_y)
 
     # -- persistence --------------------------------------------------------------------
 

@@ -7,14 +7,14 @@ from collections.abc import Sequence
 import numpy as np
 
 from ..errors import BoleroError
-from ._mp import import_movement_primitives
+from ._mp import StateLayout, import_movement_primitives, store_meta_parameters
 from .base import BlackBoxBehavior
-from .validation import check_meta_parameter_keys, check_vector
+from .validation import check_vector
 
 __all__ = ["DMPSequence"]
 
 
-class DMPSequence(BlackBoxBehavior):
+class DMPSequence(StateLayout, BlackBoxBehavior):
     """Consecutive DMPs from ``subgoals[i]`` to ``subgoals[i + 1]``.
 
     Each DMP starts from the state in which its predecessor ended (the sequence
@@ -122,10 +122,8 @@ class DMPSequence(BlackBoxBehavior):
 
     def set_meta_parameters(self, keys: Sequence[str], meta_parameters: Sequence) -> None:
         """Set the start ``x0`` or the final goal ``g``, shape (n_task_dims,)."""
-        keys = list(keys)
-        check_meta_parameter_keys(keys, ("x0", "g"), "DMPSequence")
-        for key, value in zip(keys, meta_parameters, strict=True):
-            setattr(self, key, np.array(value, dtype=float))
+        store_meta_parameters(self, keys, meta_parameters, ("x0", "g"), "DMPSequence",
+                              none_unsets=False)
         if hasattr(self, "dmps_"):
             self._apply_meta_parameters()
 
@@ -138,12 +136,6 @@ class DMPSequence(BlackBoxBehavior):
         n = self.n_task_dims
         self.last_y_[:] = inputs[:n]
         self.last_yd_[:] = inputs[n : 2 * n]
-
-    def get_outputs(self, outputs: np.ndarray) -> None:
-        n = self.n_task_dims
-        outputs[:n] = self.y_
-        outputs[n : 2 * n] = self.yd_
-        outputs[2 * n : 3 * n] = self.ydd_
 
     def step(self) -> None:
         k = self.step_index_
@@ -158,18 +150,9 @@ class DMPSequence(BlackBoxBehavior):
                 start_y=self.subgoals[i], start_yd=self.subgoal_velocities[i],
                 goal_y=self.subgoals[i + 1], goal_yd=self.subgoal_velocities[i + 1],
             )
-            dmp.t = (k - 1 - self.first_step_[i]) * self.dt
-            dmp.current_y = self.last_y_.copy()
-            dmp.current_yd = self.last_yd_.copy()
-            dmp.initialized = True
-            y, yd = dmp.step(self.last_y_, self.last_yd_)
-            self.ydd_[:] = (yd - self.last_yd_) / self.dt
-            self.y_[:] = y
-            self.yd_[:] = yd
+            self._integrate(dmp, (k - 1 - self.first_step_[i]) * self.dt)
         else:
-            self.y_[:] = self.last_y_
-            self.yd_[:] = 0.0
-            self.ydd_[:] = 0.0
+            self._hold()
         self.step_index_ = k + 1
 
     def can_step(self) -> bool:
@@ -212,16 +195,4 @@ class DMPSequence(BlackBoxBehavior):
 
     def trajectory(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Open-loop positions, velocities, accelerations, each shape (n_steps, n_task_dims)."""
-        n = self.n_task_dims
-        state = np.zeros(3 * n)
-        state[:n] = self.subgoals[0]
-        self.reset()
-        rows = []
-        while self.can_step():
-            self.set_inputs(state)
-            self.step()
-            self.get_outputs(state)
-            rows.append(state.copy())
-        self.reset()
-        rows = np.asarray(rows)
-        return rows[:, :n], rows[:, n : 2 * n], rows[:, 2 * n :]
+        return self._open_loop_from(self.subgoals[0])

@@ -8,9 +8,18 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import BoleroError
-from ._mp import demonstrations, import_movement_primitives, n_steps_for, read_yaml, write_yaml
+from ._mp import (
+    check_meta_vectors,
+    demonstrations,
+    import_movement_primitives,
+    n_steps_for,
+    read_yaml,
+    restore_meta_parameters,
+    store_meta_parameters,
+    write_yaml,
+)
 from .base import BlackBoxBehavior
-from .validation import check_meta_parameter_keys, check_vector
+from .validation import check_vector
 
 __all__ = ["ProMPBehavior", "PERMITTED_PROMP_METAPARAMETERS", "condition_gaussian"]
 
@@ -138,10 +147,7 @@ class ProMPBehavior(BlackBoxBehavior):
                     f"got {mean.shape}"
                 )
             self.promp_.from_weight_distribution(mean, cov)
-            stored = model.get("meta_parameters", {}) or {}
-            for key in ("x0", "g", "gd"):
-                if stored.get(key) is not None and getattr(self, key) is None:
-                    setattr(self, key, np.asarray(stored[key], dtype=float))
+            restore_meta_parameters(self, model, ("x0", "g", "gd"))
         self._basis_key = None
         self._update()
         self.reset()
@@ -190,11 +196,7 @@ class ProMPBehavior(BlackBoxBehavior):
 
     def _update(self) -> None:
         """Recompute the executed trajectory from the conditioned distribution."""
-        n = self.n_task_dims
-        for key in ("x0", "g", "gd"):
-            value = getattr(self, key)
-            if value is not None:
-                setattr(self, key, check_vector(value, key, n))
+        check_meta_vectors(self, ("x0", "g", "gd"), self.n_task_dims)
         pos, vel = self._basis()
         mean, cov = self.conditioned_distribution()
         self.Y_ = pos @ mean
@@ -208,13 +210,8 @@ class ProMPBehavior(BlackBoxBehavior):
 
     def set_meta_parameters(self, keys: Sequence[str], meta_parameters: Sequence) -> None:
         """Set ``x0``, ``g``, ``gd`` (shape (n_task_dims,)) or ``execution_time`` (s)."""
-        keys = list(keys)
-        check_meta_parameter_keys(keys, PERMITTED_PROMP_METAPARAMETERS, "ProMPBehavior")
-        for key, value in zip(keys, meta_parameters, strict=True):
-            if key == "execution_time":
-                self.execution_time = float(value)
-            else:
-                setattr(self, key, None if value is None else np.array(value, dtype=float))
+        store_meta_parameters(self, keys, meta_parameters, PERMITTED_PROMP_METAPARAMETERS,
+                              "ProMPBehavior")
         if self.promp_ is not None:
             self._update()
 
