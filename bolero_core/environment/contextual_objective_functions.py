@@ -14,6 +14,7 @@ from ..errors import ConfigError, close_matches
 from ..optimizer.validation import check_context, check_random_state
 from .base import ContextualEnvironment
 from .bbob import Rastrigin, Sphere
+from .objective_functions import _OneStepEpisode
 
 __all__ = [
     "ContextualFunction",
@@ -131,7 +132,7 @@ CONTEXTUAL_FUNCTIONS: dict[str, type[ContextualFunction]] = {
 }
 
 
-class ContextualObjectiveFunction(ContextualEnvironment):
+class ContextualObjectiveFunction(_OneStepEpisode, ContextualEnvironment):
     """A contextual benchmark function as a one-step contextual environment.
 
     Parameters
@@ -168,38 +169,12 @@ class ContextualObjectiveFunction(ContextualEnvironment):
         self.rng_ = check_random_state(self.random_state)
         self.objective = CONTEXTUAL_FUNCTIONS[self.name](
             self.rng_, int(self.n_params), int(self.n_context_dims), **self.kwargs)
-        self.params = np.empty(int(self.n_params))
         self.context = np.zeros(int(self.n_context_dims))
-        self.f = np.nan
-        self.done = False
-
-    def reset(self) -> None:
-        self.done = False
-
-    def get_num_inputs(self) -> int:
-        return int(self.n_params)
-
-    def get_num_outputs(self) -> int:
-        return 0
-
-    def get_outputs(self, values: np.ndarray) -> None:
-        """Nothing to observe."""
-
-    def set_inputs(self, values: np.ndarray) -> None:
-        self.params[:] = values
-        self.done = True
+        self._start_episodes()
 
     def step_action(self) -> None:
+        """Compute the reward of the parameters in the current context."""
         self.f = self.objective.feedback(self.params, self.context)
-
-    def is_evaluation_done(self) -> bool:
-        return self.done
-
-    def get_feedback(self) -> np.ndarray:
-        return np.array([self.f])
-
-    def is_behavior_learning_done(self) -> bool:
-        return False
 
     def request_context(self, context=None) -> np.ndarray:
         """Use ``context`` (shape (n_context_dims,)) or draw one from [-5, 5]^n_context_dims."""

@@ -28,6 +28,49 @@ from .bbob import (  # noqa: F401  (re-exported, as in BOLeRo's module)
 __all__ = ["ObjectiveFunction", "FUNCTIONS", "BBOBFunction", "make_function"]
 
 
+class _OneStepEpisode:
+    """The one-step episode of the benchmark-function environments (mixin).
+
+    The action is the parameter vector (``n_params`` values, no observation); the episode
+    ends when it is set, and :meth:`step_action` of the subclass writes the reward to ``f``.
+    """
+
+    n_params: int
+
+    def _start_episodes(self) -> None:
+        self.params = np.empty(int(self.n_params))
+        self.f = np.nan
+        self.done = False
+
+    def reset(self) -> None:
+        """Start a new (one-step) episode."""
+        self.done = False
+
+    def get_num_inputs(self) -> int:
+        return int(self.n_params)
+
+    def get_num_outputs(self) -> int:
+        return 0
+
+    def get_outputs(self, values: np.ndarray) -> None:
+        """Nothing to observe."""
+
+    def set_inputs(self, values: np.ndarray) -> None:
+        """The parameters ``x``, shape (n_params,)."""
+        self.params[:] = values
+        self.done = True
+
+    def is_evaluation_done(self) -> bool:
+        return self.done
+
+    def get_feedback(self) -> np.ndarray:
+        """The reward of the parameters, shape (1,)."""
+        return np.array([self.f])
+
+    def is_behavior_learning_done(self) -> bool:
+        return False
+
+
 def make_function(name: str, n_dims: int, random_state=None) -> BBOBFunction:
     """Build the BBOB function called ``name`` (a key of :data:`FUNCTIONS`)."""
     if name not in FUNCTIONS:
@@ -35,7 +78,7 @@ def make_function(name: str, n_dims: int, random_state=None) -> BBOBFunction:
     return FUNCTIONS[name](random_state, n_dims)
 
 
-class ObjectiveFunction(Environment):
+class ObjectiveFunction(_OneStepEpisode, Environment):
     """A BBOB benchmark function as a one-step environment.
 
     Parameters
@@ -64,40 +107,11 @@ class ObjectiveFunction(Environment):
         if int(self.n_params) <= 0:
             raise ValueError(f"Number of parameters ({self.n_params}) must be > 0")
         self.objective = make_function(self.name, int(self.n_params), self.random_state)
-        self.params = np.empty(int(self.n_params))
-        self.f = np.nan
-        self.done = False
-
-    def reset(self) -> None:
-        """Start a new (one-step) episode."""
-        self.done = False
-
-    def get_num_inputs(self) -> int:
-        return int(self.n_params)
-
-    def get_num_outputs(self) -> int:
-        return 0
-
-    def get_outputs(self, values: np.ndarray) -> None:
-        """Nothing to observe."""
-
-    def set_inputs(self, values: np.ndarray) -> None:
-        """The parameters ``x``, shape (n_params,)."""
-        self.params[:] = values
-        self.done = True
+        self._start_episodes()
 
     def step_action(self) -> None:
+        """Compute the reward ``f_opt - f(x)``."""
         self.f = self.objective.feedback(self.params)
-
-    def is_evaluation_done(self) -> bool:
-        return self.done
-
-    def get_feedback(self) -> np.ndarray:
-        """The reward ``f_opt - f(x)``, shape (1,)."""
-        return np.array([self.f])
-
-    def is_behavior_learning_done(self) -> bool:
-        return False
 
     def get_maximum_feedback(self) -> float:
         """``f_opt``, the reward at the optimum."""
