@@ -18,8 +18,23 @@ def _reject_meta_parameters(owner: str, keys: Sequence[str]) -> None:
         raise BoleroError(f"{owner} accepts no meta-parameters, got {list(keys)}")
 
 
+def _vector_or_zeros(values, name: str, n: int) -> np.ndarray:
+    """``values`` checked to shape (n,), or zeros when None."""
+    return np.zeros(n) if values is None else check_vector(values, name, n)
+
+
 class _NoParamsMixin:
-    """A behaviour without tunable parameters (zero-length parameter vector)."""
+    """A behaviour without tunable parameters (zero-length parameter vector) that ignores
+    its inputs and meta-parameters and writes its outputs from ``values_``."""
+
+    def set_meta_parameters(self, keys: Sequence[str], meta_parameters: Sequence) -> None:
+        _reject_meta_parameters(type(self).__name__, keys)
+
+    def set_inputs(self, inputs: np.ndarray) -> None:
+        """Inputs are ignored."""
+
+    def get_outputs(self, outputs: np.ndarray) -> None:
+        outputs[:] = self.values_
 
     def get_n_params(self) -> int:
         return 0
@@ -54,19 +69,7 @@ class ConstantBehavior(_NoParamsMixin, BlackBoxBehavior):
 
     def init(self, n_inputs: int, n_outputs: int) -> None:
         self.n_outputs_ = int(n_outputs)
-        if self.outputs is None:
-            self.values_ = np.zeros(self.n_outputs_)
-        else:
-            self.values_ = check_vector(self.outputs, "outputs", self.n_outputs_)
-
-    def set_meta_parameters(self, keys: Sequence[str], meta_parameters: Sequence) -> None:
-        _reject_meta_parameters("ConstantBehavior", keys)
-
-    def set_inputs(self, inputs: np.ndarray) -> None:
-        """Inputs are ignored."""
-
-    def get_outputs(self, outputs: np.ndarray) -> None:
-        outputs[:] = self.values_
+        self.values_ = _vector_or_zeros(self.outputs, "outputs", self.n_outputs_)
 
     def step(self) -> None:
         """Nothing to compute."""
@@ -95,10 +98,7 @@ class DummyBehavior(BlackBoxBehavior):
 
     def init(self, n_inputs: int, n_outputs: int) -> None:
         self.n_outputs_ = int(n_outputs)
-        if self.initial_params is None:
-            self.params_ = np.zeros(self.n_outputs_)
-        else:
-            self.params_ = check_vector(self.initial_params, "initial_params", self.n_outputs_)
+        self.params_ = _vector_or_zeros(self.initial_params, "initial_params", self.n_outputs_)
 
     def set_meta_parameters(self, keys: Sequence[str], meta_parameters: Sequence) -> None:
         _reject_meta_parameters("DummyBehavior", keys)
@@ -141,15 +141,6 @@ class RandomBehavior(_NoParamsMixin, BlackBoxBehavior):
         self.n_outputs_ = int(n_outputs)
         self.rng_ = check_random_state(self.random_state)
         self.values_ = np.zeros(self.n_outputs_)
-
-    def set_meta_parameters(self, keys: Sequence[str], meta_parameters: Sequence) -> None:
-        _reject_meta_parameters("RandomBehavior", keys)
-
-    def set_inputs(self, inputs: np.ndarray) -> None:
-        """Inputs are ignored."""
-
-    def get_outputs(self, outputs: np.ndarray) -> None:
-        outputs[:] = self.values_
 
     def step(self) -> None:
         self.values_ = self.rng_.standard_normal(self.n_outputs_)
