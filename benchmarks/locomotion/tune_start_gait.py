@@ -25,7 +25,8 @@ Two stages, each a CMA-ES (``cma``) in coordinates scaled to [0, 1] by the bound
 Episodes run as one population per generation through
 :meth:`locomotion_env.LocomotionTask.evaluate_parameters` (one batched graph, threaded
 ``mujoco.rollout`` on ``--threads``). The best gait is checked on a 30 s episode and
-written to ``--out``/``best_spec.json``, with every evaluation in ``log.csv``.
+written to ``--out``/``best_spec.json`` and as a controller graph to ``best.yml``,
+with every evaluation in ``log.csv``.
 
 How the shipped gait was made (about 18 minutes on a shared 2-core machine; stage 1 is
 skipped: on its own it found shuffling gaits, 0.28 m/s with 44 % slip)::
@@ -403,6 +404,7 @@ def main(argv: list[str] | None = None) -> int:
               f"{report[f'episode_{ms // 1000}s']}", flush=True)
     report["max_pattern_speed"] = float(reference.max_joint_speed(spec).max())
     (args.out / "best_spec.json").write_text(json.dumps(report, indent=1), encoding="utf-8")
+    bagel.save_graph(controller_graph(spec), args.out / "best.yml")
     return 0
 
 
