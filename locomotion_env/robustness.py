@@ -25,12 +25,12 @@ import numpy as np
 
 from .config import EnvConfig
 from .errors import LocomotionError
-from .evaluation import as_config, failed_metrics, run_episode
+from .evaluation import LocomotionTask, as_config, failed_metrics, run_episode
 from .fitness import EpisodeMetrics
 from .robot import RobotModel, load_robot
 
-__all__ = ["Perturbation", "default_perturbations", "perturbed_robot", "evaluate_robustness",
-           "summarise"]
+__all__ = ["Perturbation", "default_perturbations", "perturbed_robot", "PerturbedTask",
+           "evaluate_robustness", "summarise"]
 
 
 @dataclass(frozen=True)
@@ -120,6 +120,46 @@ def perturbed_robot(robot: RobotModel, friction: float | None = None,
     # derived quantities (e.g. the body's subtree mass) follow the edited fields
     mujoco.mj_setConst(model, mujoco.MjData(model))
     return dataclasses.replace(robot, model=model)
+
+
+class PerturbedTask(LocomotionTask):
+    """A :class:`~locomotion_env.LocomotionTask` on a perturbed robot and ground.
+
+    Batches run on threaded ``mujoco.rollout`` like the nominal task's, so a search
+    can score whole populations under each change (e.g. a worst case over
+    :func:`default_perturbations`). Pickles with its perturbation.
+
+    Parameters
+    ----------
+    perturbation : Perturbation
+        The change; its ``start_pose_noise`` replaces the config's ``StartPoseNoise``
+        (its ``seeds`` are not used: the caller passes seeds per evaluation).
+    config : EnvConfig, mapping, YAML path or None
+        The nominal environment.
+    nthread : int, optional
+        Rollout threads, as for :class:`~locomotion_env.LocomotionTask`.
+    """
+
+    def __init__(self, perturbation: Perturbation, config: Any = None,
+                 nthread: int | None = None) -> None:
+        self.perturbation = perturbation
+        cfg = as_config(config).replace(StartPoseNoise=perturbation.start_pose_noise)
+        super().__init__(cfg, nthread)
+
+    def __getstate__(self) -> dict:
+        return {**super().__getstate__(), "perturbation": self.perturbation}
+
+    def __setstate__(self, state: dict) -> None:
+        self.perturbation = state["perturbation"]
+        LocomotionTask.__init__(self, state["config"], state["nthread"])
+
+    @property
+    def robot(self) -> RobotModel:
+        """The perturbed model of this process (made on first use)."""
+        if self._robot is None:
+            p = self.perturbation
+            self._robot = perturbed_robot(load_robot(self.config), p.friction, p.torso_mass_scale)
+        return self._robot
 
 
 def _one(controller: Any, robot: RobotModel, seed: int) -> EpisodeMetrics:

@@ -128,3 +128,29 @@ def test_sabre_config_scales_new_structure_with_sigma():
     from sabre.config import config_from_dict
 
     config_from_dict(small)  # the scaled settings are a valid SABRE configuration
+
+
+def test_perturbed_task_matches_the_robustness_episode():
+    import pickle
+
+    import bagel
+    import locomotion_env as le
+    from bolero_data import graphs_dir
+    from locomotion_env.robustness import Perturbation, PerturbedTask, evaluate_robustness
+
+    graph = bagel.load_graph(graphs_dir() / "easy4_cpg.yml")
+    cfg = le.EnvConfig(max_time_ms=1500.0, countdown_ms=500.0)
+    p = Perturbation("mixed", friction=0.7, torso_mass_scale=1.1, start_pose_noise=0.05, seeds=(3,))
+    task = pickle.loads(pickle.dumps(PerturbedTask(p, cfg, nthread=1)))
+    try:
+        got = task.evaluate_batch([graph], [3])[0]
+    finally:
+        task.close()
+    want = evaluate_robustness(graph, cfg, [p])[0]
+    assert got.fitness == pytest.approx(want["fitness"], rel=1e-12)
+    assert got.metrics["mean_speed"] == pytest.approx(want["mean_speed"], rel=1e-12)
+    nominal = le.LocomotionTask(cfg, nthread=1)
+    try:
+        assert nominal.evaluate_batch([graph], [3])[0].fitness != got.fitness
+    finally:
+        nominal.close()

@@ -7,7 +7,10 @@ joint for more than ``--max-joint-speed`` rad/s (the servo's no-load speed is 1.
 such candidates are not simulated; in stage 2 the amplitudes of such a joint are scaled
 down instead, :func:`limit_speed`). Every leg gets the same pattern, trot offsets
 (fl+rr and fr+rl half a cycle apart) and two Gaussian kernels per joint, as
-:func:`bagel.cpg.easy4.easy4_spec` has.
+:func:`bagel.cpg.easy4.easy4_spec` has. With ``--robust N`` a candidate's objective is
+its worst over the nominal episode and the robustness changes of
+:func:`locomotion_env.robustness.default_perturbations` (ground friction 0.7 and 0.9,
+torso +10 %, N noisy start poses), each a batched :class:`~locomotion_env.robustness.PerturbedTask`.
 
 Two stages, each a CMA-ES (``cma``) in coordinates scaled to [0, 1] by the bounds:
 
@@ -214,14 +217,22 @@ class Evaluator:
     """Scores specs of the EASY4 structure as one population per call."""
 
     def __init__(self, max_time_ms: int, threads: int, speed_min: float,
-                 max_joint_speed: float, log: Path) -> None:
+                 max_joint_speed: float, log: Path, robust: int = 0) -> None:
         import locomotion_env as le
+        from locomotion_env.robustness import PerturbedTask, default_perturbations
 
         self.base = controller_graph(easy4_spec())
         self.full = bagel.ParameterView(self.base)
         self.declared = bagel.ParameterView(self.base, declared_only=True)
         self.index = np.array([self.full.index(n) for n in self.declared.names])
-        self.task = le.LocomotionTask({"MaxTime": int(max_time_ms)}, nthread=threads)
+        cfg = le.EnvConfig().replace(MaxTime=int(max_time_ms))
+        self.task = le.LocomotionTask(cfg, nthread=threads)
+        # robust: every candidate also runs under each robustness change (friction,
+        # torso mass, ``robust`` noisy start poses); its objective is the worst one
+        self.conditions = [(self.task, [0])]
+        if robust:
+            self.conditions += [(PerturbedTask(p, cfg, nthread=threads), list(p.seeds))
+                                for p in default_perturbations(robust)[1:]]
         self.speed_min, self.max_joint_speed = speed_min, max_joint_speed
         self.count = 0
         self._log = open(log, "w", newline="", encoding="utf-8")  # noqa: SIM115
@@ -258,16 +269,19 @@ class Evaluator:
             full[self.index] = d
             rows.append(full)
             where.append(i)
-        if rows:
-            results = self.task.evaluate_parameters(self.base, np.stack(rows), [0] * len(rows))
-            for i, res in zip(where, results, strict=True):
-                m = res.metrics
-                metrics[i] = m
-                if res.failed or m.get("collided"):
-                    objective[i] = 1000.0 + 0.01 * min(res.fitness, 1e5)
-                else:
-                    gap = max(0.0, self.speed_min - float(m["mean_speed"]))
-                    objective[i] = float(res.fitness) + 500.0 * gap
+        for n_cond, (task, seeds) in enumerate(self.conditions if rows else []):
+            for seed in seeds:
+                results = task.evaluate_parameters(self.base, np.stack(rows), [seed] * len(rows))
+                for i, res in zip(where, results, strict=True):
+                    m = res.metrics
+                    if n_cond == 0:
+                        metrics[i] = m  # the log shows the nominal episode
+                    if res.failed or m.get("collided"):
+                        value = 1000.0 + 0.01 * min(res.fitness, 1e5)
+                    else:
+                        gap = max(0.0, self.speed_min - float(m["mean_speed"]))
+                        value = float(res.fitness) + 500.0 * gap
+                    objective[i] = value if n_cond == 0 else max(objective[i], value)
         for i in range(len(specs)):
             self.count += 1
             m = metrics[i]
@@ -338,6 +352,10 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
                    "(.yml) or best_spec.json / design_spec.json (skips stage 1)")
     p.add_argument("--sigma", type=float, default=0.03, help="stage 2 step size (fraction "
                    "of each range)")
+    p.add_argument("--robust", type=int, default=0, metavar="N",
+                   help="score each candidate by its worst episode over the nominal one, "
+                        "ground friction 0.7 and 0.9, torso +10 %% and N start poses with "
+                        "0.05 rad of noise (0: nominal only)")
     return p.parse_args(argv)
 
 
@@ -359,7 +377,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parse_args(argv)
     args.out.mkdir(parents=True, exist_ok=True)
     ev = Evaluator(args.episode_ms, args.threads, args.speed, args.max_joint_speed,
-                   args.out / "log.csv")
+                   args.out / "log.csv", args.robust)
     names = [d[0] for d in DESIGN]
     lo, hi, x0 = (np.array([d[i] for d in DESIGN]) for i in (1, 2, 3))
     if args.start is not None:
