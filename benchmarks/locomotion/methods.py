@@ -110,7 +110,8 @@ class Trace:
 
 
 def sabre_config(seed: int, budget: int, population: int, fixed: bool,
-                 sigma: float | None = None) -> dict[str, Any]:
+                 sigma: float | None = None,
+                 overrides: dict[str, Any] | None = None) -> dict[str, Any]:
     """The shipped ``default_sabre.yml`` with the run's seed, budget, population and,
     if given, initial step size ``sigma`` (fraction of each parameter's range).
 
@@ -121,6 +122,8 @@ def sabre_config(seed: int, budget: int, population: int, fixed: bool,
     from ``N(0, 10 sigma)`` (the weight range is 10). With the shipped values
     (amplitudes up to 0.1 rad, weights of standard deviation 1) every structural
     change of the tuned EASY4 gait is a step far outside its narrow fitness valley.
+
+    ``overrides`` maps dotted keys (``selection.tournament_size``) to values, applied last.
     """
     import sabre
 
@@ -137,14 +140,21 @@ def sabre_config(seed: int, budget: int, population: int, fixed: bool,
         data["structure"] = {**data.get("structure", {}),
                              "kernel_amplitude": [-2.0 * sigma, 2.0 * sigma],
                              "new_weight_std": 10.0 * sigma}
+    for key, value in (overrides or {}).items():
+        *path, last = key.split(".")
+        node = data
+        for part in path:
+            node = node.setdefault(part, {})
+        node[last] = value
     return data
 
 
 def _run_sabre(trace: Trace, graph: Any, task: Any, budget: int, population: int,
-               fixed: bool, sigma: float | None, t0: float) -> None:
+               fixed: bool, sigma: float | None, t0: float,
+               overrides: dict[str, Any] | None = None) -> None:
     from sabre import Sabre
 
-    cfg = sabre_config(trace.seed, budget, population, fixed, sigma)
+    cfg = sabre_config(trace.seed, budget, population, fixed, sigma, overrides)
     search = Sabre(cfg, initial_graph=graph)
     while search.stop() is None and len(trace.fitness) < budget:
         todo = search.ask()[: budget - len(trace.fitness)]
@@ -197,7 +207,8 @@ def _run_cmaes(trace: Trace, graph: Any, task: Any, budget: int, population: int
 
 
 def run_method(method: str, seed: int, graph: Any, task: Any, budget: int, population: int,
-               sigma: float | None = None) -> Trace:
+               sigma: float | None = None,
+               sabre_overrides: dict[str, Any] | None = None) -> Trace:
     """Run one search for ``budget`` evaluations and return its :class:`Trace`.
 
     Parameters
@@ -217,6 +228,8 @@ def run_method(method: str, seed: int, graph: Any, task: Any, budget: int, popul
         Initial step size as a fraction of each parameter's range, for SABRE
         (``perturbation.sigma_init``) and CMA-ES alike; default SABRE's shipped
         ``sigma_init`` for both.
+    sabre_overrides : dict, optional
+        Dotted SABRE configuration keys and values (see :func:`sabre_config`).
     """
     if method not in METHODS:
         raise ValueError(f"unknown method {method!r}; use one of {', '.join(METHODS)}")
@@ -227,7 +240,8 @@ def run_method(method: str, seed: int, graph: Any, task: Any, budget: int, popul
     if method == "cmaes":
         _run_cmaes(trace, graph, task, budget, population, sigma, t0)
     else:
-        _run_sabre(trace, graph, task, budget, population, method == "sabre_fixed", sigma, t0)
+        _run_sabre(trace, graph, task, budget, population, method == "sabre_fixed", sigma, t0,
+                   sabre_overrides)
     return trace
 
 

@@ -36,6 +36,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+import yaml
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from methods import METHODS, Trace, run_method, save_trace  # noqa: E402
@@ -66,6 +67,9 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
                         "and CMA-ES (default 0.002: the tuned default gait sits in a fitness "
                         "valley about 1e-3 of each range wide)")
     p.add_argument("--methods", default=",".join(METHODS), help="comma list of " + ", ".join(METHODS))
+    p.add_argument("--sabre", action="append", default=[], metavar="KEY=VALUE",
+                   help="override a SABRE configuration key (dotted, e.g. "
+                        "selection.tournament_size=2; the value is read as YAML); repeatable")
     p.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="rollout threads")
     p.add_argument("--graph", default=None, help="initial graph (default: shipped easy4_cpg.yml)")
     p.add_argument("--max-time-ms", type=float, default=30000.0, help="episode length (ms)")
@@ -77,6 +81,12 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     p.add_argument("--out", type=Path, default=Path("results/locomotion"))
     args = p.parse_args(argv)
     args.methods = [m.strip() for m in args.methods.split(",") if m.strip()]
+    args.sabre_overrides = {}
+    for item in args.sabre:
+        key, sep, value = item.partition("=")
+        if not sep or not key.strip():
+            p.error(f"--sabre needs KEY=VALUE, got {item!r}")
+        args.sabre_overrides[key.strip()] = yaml.safe_load(value)
     bad = [m for m in args.methods if m not in METHODS]
     if bad:
         p.error(f"unknown method {bad[0]!r}; use {', '.join(METHODS)}")
@@ -333,7 +343,7 @@ def main(argv: list[str] | None = None) -> int:
         for method in args.methods:
             task = GraphLocomotionTask(env, nthread=args.workers)
             trace = run_method(method, seed, graph, task, args.budget_evals, args.population,
-                               args.sigma)
+                               args.sigma, args.sabre_overrides)
             task.close()
             save_trace(trace, out / "runs")
             traces.append(trace)
@@ -353,6 +363,7 @@ def main(argv: list[str] | None = None) -> int:
               f"load average {load0:.1f} at start, {load1:.1f} at end); budget "
               f"{args.budget_evals} evaluations per run, population {args.population}, "
               f"seeds {args.seeds}, sigma {args.sigma}, "
+              f"SABRE overrides {args.sabre_overrides or 'none'}, "
               f"{args.max_time_ms / 1000:g} s episodes, "
               f"{args.workers} rollout threads. Overall best: {best.method} seed {best.seed}.")
     print(write_table(rows, medians, out, header))
