@@ -60,6 +60,12 @@ def test_validate_reports_each_bad_file_in_one_line(capsys, bad_graph):
     assert_one_line_error(err, f"{bad_graph}:3", "node 'y'", "'PIPEE'", "did you mean 'PIPE'")
 
 
+def test_a_bare_name_finds_a_shipped_graph(capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)  # not in the checkout: only the shipped copy exists
+    code, out, _ = run_cli(capsys, "graph", "validate", "easy4_evolved.yml")
+    assert code == 0 and out.strip() == "OK easy4_evolved.yml"
+
+
 def test_missing_file_is_a_one_line_error(capsys, tmp_path):
     code, _, err = run_cli(capsys, "graph", "info", tmp_path / "nope.yml")
     assert code == 2

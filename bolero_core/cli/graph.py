@@ -165,9 +165,17 @@ def schema_cmd() -> None:
 
 # ----------------------------------------------------------------------------- helpers
 def _load(path: Path, search_path: list[Path] | None) -> Graph:
-    """Load a graph file with the optional extra sub-graph folders."""
-    import bagel
+    """Load a graph file with the optional extra sub-graph folders.
 
+    A bare file name that is not in the current folder is looked up among the shipped
+    graphs, so ``bolero graph info easy4_cpg.yml`` works on any install.
+    """
+    import bagel
+    from bolero_data import graphs_dir
+
+    path = Path(path)
+    if not path.exists() and path.parent == Path(".") and (graphs_dir() / path).is_file():
+        path = graphs_dir() / path
     return bagel.load_graph(path, search_path=list(search_path or []) or None)
 
 
