@@ -47,10 +47,18 @@ def eval_cmd(
     config: Path = typer.Option(None, "--config", "-c", help=_CONFIG_HELP),
     as_json: bool = typer.Option(False, "--json", help='Print {"fitness": ..., "metrics": {...}}.'),
     seed: int = typer.Option(None, "--seed", help="Seed of the start-pose noise (if configured)."),
+    robust: int = typer.Option(None, "--robust", min=1, metavar="N",
+                               help="Instead: re-evaluate under ground friction 0.7 and 0.9, a "
+                                    "10 % heavier torso and N start poses with 0.05 rad of "
+                                    "noise, and print speed and fitness per condition."),
 ) -> None:
     """Score a controller graph with the paper's fitness and print every term."""
     import locomotion_env
     from locomotion_env.report import metrics_json, metrics_rows
+
+    if robust is not None:
+        _robustness(graph, config, robust, as_json)
+        return
 
     fitness, metrics = locomotion_env.evaluate(_load_controller(graph), _config_of(graph, config),
                                                seed)
@@ -68,6 +76,33 @@ def eval_cmd(
     Console(soft_wrap=True).print(table)
     if metrics.failure:
         console.print(f"[yellow]failed:[/yellow] {metrics.failure}", highlight=False, soft_wrap=True)
+
+
+def _robustness(graph: str, config: Path | None, n_poses: int, as_json: bool) -> None:
+    """Print the robustness check of ``graph`` (one row per condition)."""
+    import json
+
+    from rich.console import Console
+    from rich.table import Table
+
+    from locomotion_env.robustness import default_perturbations, evaluate_robustness, summarise
+
+    rows = evaluate_robustness(_load_controller(graph), _config_of(graph, config),
+                               default_perturbations(n_poses))
+    summary = summarise(rows)
+    if as_json:
+        typer.echo(json.dumps({"episodes": rows, "summary": summary}, indent=1))
+        return
+    table = Table(title=f"{graph}: robustness")
+    for column in ("condition", "episodes", "collisions", "speed min / median / max (m/s)",
+                   "fitness min / median / max"):
+        table.add_column(column)
+    for s in summary:
+        table.add_row(s["perturbation"], str(s["n"]), str(s["collisions"]),
+                      f"{s['speed_min']:.3f} / {s['speed_median']:.3f} / {s['speed_max']:.3f}",
+                      f"{s['fitness_min']:.4g} / {s['fitness_median']:.4g} / "
+                      f"{s['fitness_max']:.4g}")
+    Console(soft_wrap=True).print(table)
 
 
 @app.command("replay")

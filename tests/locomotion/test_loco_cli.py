@@ -52,6 +52,23 @@ def test_eval_table_by_shipped_name(capsys, short_env):
     assert "slip_percent" in out and "fitness" in out
 
 
+def test_eval_robust_reports_every_condition(capsys, short_env):
+    from locomotion_env.robustness import default_perturbations, evaluate_robustness
+
+    code, out, _ = run(capsys, "eval", "easy4_evolved.yml", "--config", str(short_env),
+                       "--robust", "2", "--json")
+    assert code == 0
+    data = json.loads(out)
+    names = [s["perturbation"] for s in data["summary"]]
+    assert names == ["nominal", "friction 0.7", "friction 0.9", "torso +10 %", "start noise 0.05 rad"]
+    assert [s["n"] for s in data["summary"]] == [1, 1, 1, 1, 2]
+    want = evaluate_robustness(GRAPHS / "easy4_evolved.yml", short_env, default_perturbations(2))
+    assert [r["fitness"] for r in data["episodes"]] == [r["fitness"] for r in want]
+    code, out, _ = run(capsys, "eval", "easy4_evolved.yml", "--config", str(short_env),
+                       "--robust", "1")
+    assert code == 0 and "torso +10 %" in out and "collisions" in out
+
+
 def test_bad_config_is_one_line_and_exit_2(capsys, tmp_path):
     bad = tmp_path / "env.yml"
     bad.write_text("MaxTime: 1500\nMaxTimee: 3\n")
