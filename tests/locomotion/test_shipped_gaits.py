@@ -14,7 +14,7 @@ import bagel
 import locomotion_env as le
 from bolero_data import graphs_dir
 
-SHIPPED = ["easy4_evolved.yml"]
+SHIPPED = ["easy4_evolved.yml", "easy4_fast.yml"]
 
 
 def _stated(path) -> tuple[float, float]:
