@@ -16,9 +16,9 @@ the same number of evaluations per seed; all are scored by the paper's fitness
   friction 0.7 and 0.9, a 10 % heavier torso and noisy start poses;
 - ``runs/``: one CSV per run (every evaluation) and each run's best graph.
 
-Full version (about 10 minutes per run on an idle 2-core machine)::
+Full version (6 to 9 minutes per run on a quiet 2-core machine; docs/results.md)::
 
-    python benchmarks/locomotion/run_locomotion.py --seeds 3 --budget-evals 1200
+    python benchmarks/locomotion/run_locomotion.py --seeds 3 --budget-evals 2000 --population 20
 
 Runs are interleaved by seed (seed 0 of every method, then seed 1, ...) so that a
 change of machine load affects every method alike.
@@ -59,7 +59,7 @@ def _seeds(text: str) -> list[int]:
 def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--seeds", type=_seeds, default=[0, 1, 2], help="count, or comma list")
-    p.add_argument("--budget-evals", type=int, default=1200, help="evaluations per run")
+    p.add_argument("--budget-evals", type=int, default=2000, help="evaluations per run")
     p.add_argument("--population", type=int, default=20,
                    help="SABRE population and CMA-ES samples per update")
     p.add_argument("--sigma", type=float, default=0.002,
