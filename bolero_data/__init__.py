@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-__all__ = ["data_dir", "graphs_dir", "robots_dir"]
+__all__ = ["data_dir", "graphs_dir", "robots_dir", "find_graph", "shipped_graph_names"]
 
 _HERE = Path(__file__).resolve().parent
 
@@ -40,3 +40,28 @@ def graphs_dir() -> Path:
 def robots_dir() -> Path:
     """Folder of the shipped MJCF robot models (``robots/``)."""
     return data_dir("robots")
+
+
+def find_graph(name: str | Path) -> Path | None:
+    """A graph file by path, else by name relative to the shipped ``graphs/`` folder.
+
+    Parameters
+    ----------
+    name : str or Path
+        A path, or a name such as ``easy4_cpg.yml`` or ``lib/pulse.yml``.
+
+    Returns
+    -------
+    path : Path or None
+        The existing file, or None when neither exists.
+    """
+    path = Path(name)
+    if path.is_file():
+        return path
+    shipped = graphs_dir() / path
+    return shipped if shipped.is_file() else None
+
+
+def shipped_graph_names() -> list[str]:
+    """File names of the shipped top-level graphs, sorted (for "did you mean" hints)."""
+    return sorted(p.name for p in graphs_dir().glob("*.yml"))

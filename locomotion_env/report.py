@@ -83,14 +83,10 @@ def find_graph_file(name: str | Path) -> Path:
     ControllerError
         If neither exists (with close matches among the shipped graphs).
     """
-    from bolero_data import graphs_dir
+    from bolero_data import find_graph, graphs_dir, shipped_graph_names
 
-    path = Path(name)
-    if path.is_file():
-        return path
-    shipped = graphs_dir() / path
-    if shipped.is_file():
-        return shipped
-    names = sorted(p.name for p in graphs_dir().glob("*.yml"))
+    found = find_graph(name)
+    if found is not None:
+        return found
     raise ControllerError(f"graph file {str(name)!r} not found (nor in {graphs_dir()})"
-                          f"{close_matches(path.name, names)}")
+                          f"{close_matches(Path(name).name, shipped_graph_names())}")

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -61,6 +62,18 @@ def test_shipped_data_folders_exist():
 
     assert graphs_dir().is_dir()
     assert robots_dir().is_dir()
+
+
+def test_find_graph_prefers_a_file_then_the_shipped_one(tmp_path, monkeypatch):
+    from bolero_data import find_graph, graphs_dir, shipped_graph_names
+
+    monkeypatch.chdir(tmp_path)
+    assert find_graph("easy4_cpg.yml") == graphs_dir() / "easy4_cpg.yml"
+    assert find_graph("lib/pulse.yml") == graphs_dir() / "lib" / "pulse.yml"
+    (tmp_path / "easy4_cpg.yml").write_text("nodes: []\n")
+    assert find_graph("easy4_cpg.yml") == Path("easy4_cpg.yml")  # the local file wins
+    assert find_graph("nothing.yml") is None
+    assert {"easy4_cpg.yml", "easy4_evolved.yml", "easy4_fast.yml"} <= set(shipped_graph_names())
 
 
 def test_cli_help_runs():

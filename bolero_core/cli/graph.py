@@ -167,15 +167,14 @@ def schema_cmd() -> None:
 def _load(path: Path, search_path: list[Path] | None) -> Graph:
     """Load a graph file with the optional extra sub-graph folders.
 
-    A bare file name that is not in the current folder is looked up among the shipped
-    graphs, so ``bolero graph info easy4_cpg.yml`` works on any install.
+    A name that is not a file here is looked up among the shipped graphs, so
+    ``bolero graph info easy4_cpg.yml`` works on any install.
     """
     import bagel
-    from bolero_data import graphs_dir
+    from bolero_data import find_graph
 
-    path = Path(path)
-    if not path.exists() and path.parent == Path(".") and (graphs_dir() / path).is_file():
-        path = graphs_dir() / path
+    # a missing file keeps its own name, so the error names what the user typed
+    path = find_graph(path) or path
     return bagel.load_graph(path, search_path=list(search_path or []) or None)
 
 

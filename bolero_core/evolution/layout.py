@@ -137,17 +137,15 @@ def resolve_graph(source: str | Path) -> Path:
                            "the first generation)")
         raise RunError(f"{path}: a folder, but not a results folder of bolero evolve "
                        "(no config.yml and metadata.json)")
-    if path.is_file():
-        return path
-    from bolero_data import graphs_dir
+    from bolero_data import find_graph, shipped_graph_names
 
-    shipped = graphs_dir() / path
-    if shipped.is_file():
-        return shipped
+    found = find_graph(path)
+    if found is not None:
+        return found
     from ..errors import close_matches
 
-    names = sorted(p.name for p in graphs_dir().glob("*.yml"))
-    raise RunError(f"{source}: no such graph file or results folder{close_matches(path.name, names)}")
+    raise RunError(f"{source}: no such graph file or results folder"
+                   f"{close_matches(path.name, shipped_graph_names())}")
 
 
 def read_csv(path: Path) -> list[dict[str, str]]:
