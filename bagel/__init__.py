@@ -56,8 +56,8 @@ def flatten(graph: Graph) -> Graph:
     return flatten_graph(graph)
 
 
-# Adapters, imported on first use: GraphBehavior needs bolero_core, which bagel alone does not.
-_LAZY = {"GraphBehavior": ".behavior", "GraphController": ".controller"}
+# Imported on first use, so that ``import bagel`` stays light.
+_LAZY = {"GraphController": ".controller"}
 __all__ += list(_LAZY)
 
 

@@ -16,10 +16,10 @@ from pathlib import Path
 import yaml
 
 import bagel
-from bolero_core.evolution import EvolutionRun, export_c_bagel, load_evolve_config
-from bolero_core.evolution.plots import plot_learning_curve
+from bolero_app.evolution import EvolutionRun, export_c_bagel, load_evolve_config
+from bolero_app.evolution.episode_plots import plot_gait
+from bolero_app.evolution.plots import plot_learning_curve
 from locomotion_env.episode_record import record_episode
-from locomotion_env.plots import plot_gait
 
 TINY = {
     "BehaviorSearch": {"type": "sabre_behavior_search", "population_size": 6,

@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 import bagel
-from bolero_core.cli import main
+from bolero_app.cli import main
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples" / "graphs"
 ACC = str(EXAMPLES / "accumulator.yml")
@@ -74,7 +74,7 @@ def test_missing_file_is_a_one_line_error(capsys, tmp_path):
 
 def test_console_script_gives_exit_2_without_traceback(bad_graph):
     exe = shutil.which("bolero")
-    cmd = [exe] if exe else [sys.executable, "-m", "bolero_core.cli"]
+    cmd = [exe] if exe else [sys.executable, "-m", "bolero_app.cli"]
     proc = subprocess.run([*cmd, "graph", "info", str(bad_graph)], capture_output=True,
                           text=True, timeout=60)
     assert proc.returncode == 2

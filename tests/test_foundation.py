@@ -77,7 +77,7 @@ def test_find_graph_prefers_a_file_then_the_shipped_one(tmp_path, monkeypatch):
 
 
 def test_cli_help_runs():
-    out = subprocess.run([sys.executable, "-m", "bolero_core.cli", "--help"],
+    out = subprocess.run([sys.executable, "-m", "bolero_app.cli", "--help"],
                          capture_output=True, text=True, check=False)
     assert out.returncode == 0, out.stderr
     assert "graph" in out.stdout

@@ -1,4 +1,4 @@
-"""bagel.GraphBehavior: a BAGEL graph as a bolero_core BlackBoxBehavior."""
+"""bolero_core GraphBehavior: a BAGEL graph as a bolero_core BlackBoxBehavior."""
 
 from __future__ import annotations
 
@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import bagel
-from bolero_core.representation import BlackBoxBehavior
+from bolero_core.representation import BlackBoxBehavior, GraphBehavior
 
 ROOT = Path(__file__).resolve().parent.parent
 DEFAULT = ROOT / "graphs" / "easy4_cpg.yml"
@@ -50,7 +50,7 @@ def _episode(beh, xs):
 
 
 def test_is_a_black_box_behavior_with_the_declared_parameters(small):
-    beh = bagel.GraphBehavior(small)
+    beh = GraphBehavior(small)
     assert isinstance(beh, BlackBoxBehavior)
     beh.init(1, 2)
     assert beh.parameter_names == ["gain.in1.bias", "x.out1->gain.in1.weight"]
@@ -62,20 +62,20 @@ def test_is_a_black_box_behavior_with_the_declared_parameters(small):
 
 
 def test_get_set_params_round_trip_and_bounds(small):
-    beh = bagel.GraphBehavior(small)
+    beh = GraphBehavior(small)
     beh.set_params(np.array([-0.25, 4.0]))
     np.testing.assert_array_equal(beh.get_params(), [-0.25, 4.0])
     with pytest.raises(bagel.BagelError, match="outside its bounds"):
         beh.set_params(np.array([0.0, 9.0]))
     with pytest.raises(bagel.BagelError, match="shape"):
         beh.set_params(np.zeros(3))
-    clipped = bagel.GraphBehavior(small, clip=True)
+    clipped = GraphBehavior(small, clip=True)
     clipped.set_params(np.array([3.0, -1.0]))
     np.testing.assert_array_equal(clipped.get_params(), [1.0, 0.0])
 
 
 def test_stepping_equals_the_graphs_own_evaluation(small):
-    beh = bagel.GraphBehavior(small)
+    beh = GraphBehavior(small)
     beh.set_params(np.array([0.1, 3.0]))
     xs = np.linspace(-1, 1, 9)
     ref = beh.graph.compile()
@@ -88,21 +88,21 @@ def test_stepping_equals_the_graphs_own_evaluation(small):
 
 
 def test_all_parameters_option(small):
-    beh = bagel.GraphBehavior(small, parameters="all")
+    beh = GraphBehavior(small, parameters="all")
     assert beh.get_n_params() == len(bagel.ParameterView(small))
     assert np.isinf(beh.upper).any()
     with pytest.raises(bagel.BagelError, match="parameters must be one of"):
-        bagel.GraphBehavior(small, parameters="some")
+        GraphBehavior(small, parameters="some")
 
 
 def test_graph_without_declarations_needs_all():
     g = bagel.Graph.from_yaml_string(SMALL.split("parameters:")[0])
     with pytest.raises(bagel.BagelError, match="parameters='all'"):
-        bagel.GraphBehavior(g)
+        GraphBehavior(g)
 
 
 def test_meta_parameters_set_named_graph_parameters(small):
-    beh = bagel.GraphBehavior(small)
+    beh = GraphBehavior(small)
     beh.set_meta_parameters(["gain.in1.bias"], [-0.5])
     np.testing.assert_array_equal(beh.get_params(), [-0.5, 2.0])
     beh.reset()
@@ -121,7 +121,7 @@ def test_meta_parameters_set_named_graph_parameters(small):
 
 
 def test_default_cpg_as_behavior_and_pickle():
-    beh = bagel.GraphBehavior(DEFAULT)
+    beh = GraphBehavior(DEFAULT)
     beh.init(0, 16)
     p = beh.get_params()
     p[0] = 1.0  # frequency

@@ -8,7 +8,7 @@
   evaluation is the default graph, as SABRE's first individual is.
 
 Every method evaluates whole generations on one in-process
-:class:`~bolero_core.evolution.evolve_task.GraphLocomotionTask` (threaded
+:class:`~bolero_app.evolution.evolve_task.GraphLocomotionTask` (threaded
 ``mujoco.rollout``), so wall time compares fairly. A :class:`Trace` records every
 evaluation in order with the wall time at the end of its batch.
 """

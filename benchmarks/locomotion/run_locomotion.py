@@ -199,7 +199,7 @@ def write_table(rows: list[dict], medians: list[dict], out: Path, header: str) -
 
 
 def plot_curves(traces: list[Trace], methods: list[str], path: Path) -> None:
-    from bolero_core.evolution.figures import new_figure, save_figure
+    from bolero_app.evolution.figures import new_figure, save_figure
 
     fig = new_figure(7.0, 4.2)
     ax = fig.add_subplot()
@@ -234,8 +234,8 @@ def plot_curves(traces: list[Trace], methods: list[str], path: Path) -> None:
 def gait_plots(graph, out: Path, label: str, config) -> list[Path]:
     """Gait diagram and side view of ``graph``; skipped with a message if unavailable."""
     try:
+        from bolero_app.evolution.episode_plots import plot_gait, plot_sideview
         from locomotion_env.episode_record import record_episode
-        from locomotion_env.plots import plot_gait, plot_sideview
     except ImportError as exc:
         print(f"gait plots skipped: {exc}")
         return []
@@ -326,7 +326,7 @@ def save_walker(trace: Trace, out: Path) -> Path:
 def main(argv: list[str] | None = None) -> int:
     args = parse_args(argv)
     import bagel
-    from bolero_core.evolution.evolve_task import GraphLocomotionTask
+    from bolero_app.evolution.evolve_task import GraphLocomotionTask
     from locomotion_env import EnvConfig
 
     graph = bagel.load_graph(args.graph or Path(__file__).resolve().parents[2] / "graphs"

@@ -10,8 +10,10 @@ from .cartesian_dmp_behavior import CartesianDMPBehavior
 from .context_transformations import CONTEXT_TRANSFORMATIONS
 from .dmp_behavior import DMPBehavior
 from .dmp_sequence import DMPSequence
+from .graph_behavior import GraphBehavior
 from .hierarchical_behavior_template import HierarchicalBehaviorTemplate
 from .linear import LinearBehavior
+from .open_loop_graph import OpenLoopGraphBehavior
 from .promp_behavior import ProMPBehavior
 from .scaling import NoScaling, Scaling
 from .ul_policies import (
@@ -34,6 +36,8 @@ __all__ = [
     "CartesianDMPBehavior",
     "DMPSequence",
     "ProMPBehavior",
+    "GraphBehavior",
+    "OpenLoopGraphBehavior",
     "HierarchicalBehaviorTemplate",
     "UpperLevelPolicy",
     "ConstantGaussianPolicy",

@@ -6,7 +6,7 @@
 BehaviorSearch:
   type: black_box_search
   behavior:
-    type: bolero_core.evolution.open_loop.OpenLoopGraphBehavior   # ignores the observations
+    type: open_loop_graph_behavior   # ignores the observations
     graph: easy4_cpg.yml               # next to this file, as given, or a shipped graph
   optimizer:
     type: cmaes_optimizer

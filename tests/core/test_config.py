@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 import yaml
 
+from bolero_app.cli import main
 from bolero_core import registry
-from bolero_core.cli import main
 from bolero_core.config import build_controller, from_dict, from_yaml, load
 from bolero_core.controller import ContextualController, Controller
 from bolero_core.environment.objective_functions import ObjectiveFunction

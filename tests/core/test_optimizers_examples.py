@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from bolero_core.cli import main as bolero
+from bolero_app.cli import main as bolero
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 

@@ -7,7 +7,7 @@ from cpg_helpers import DEFAULT_GRAPH
 
 import bagel
 from bagel.cpg import spec_from_graph
-from bolero_core.cli import main
+from bolero_app.cli import main
 
 
 def _main(args, capsys):

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from bolero_core.cli import main
+from bolero_app.cli import main
 
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLES = ROOT / "examples" / "locomotion"

@@ -14,7 +14,7 @@ import pytest
 def default_run(tmp_path_factory):
     out = tmp_path_factory.mktemp("default") / "run"
     start = time.monotonic()
-    done = subprocess.run([sys.executable, "-m", "bolero_core.cli", "evolve", "--out", str(out)],
+    done = subprocess.run([sys.executable, "-m", "bolero_app.cli", "evolve", "--out", str(out)],
                           capture_output=True, text=True, timeout=900, check=False)
     assert done.returncode == 0, done.stderr
     return out, time.monotonic() - start, done

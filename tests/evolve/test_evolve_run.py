@@ -14,14 +14,14 @@ import yaml
 from evolve_helpers import run_cli, tiny_run, write_tiny_config
 
 import bagel
-from bolero_core.evolution import (
+from bolero_app.evolution import (
     EvolutionRun,
     RunLayout,
     StopFlag,
     load_evolve_config,
     sigint_stops,
 )
-from bolero_core.evolution.export import check_c_bagel
+from bolero_app.evolution.export import check_c_bagel
 
 
 def _rows(path: Path) -> list[dict[str, str]]:

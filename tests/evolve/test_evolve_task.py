@@ -8,7 +8,7 @@ import numpy as np
 
 import bagel
 from bagel.cpg import add_kernel
-from bolero_core.evolution.evolve_task import GraphLocomotionTask
+from bolero_app.evolution.evolve_task import GraphLocomotionTask
 from locomotion_env import EnvConfig, LocomotionTask
 
 ENV = EnvConfig(max_time_ms=1000.0, countdown_ms=500.0)

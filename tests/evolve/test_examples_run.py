@@ -9,7 +9,7 @@ import shutil
 import pytest
 from evolve_helpers import EXAMPLES, run_cli
 
-from bolero_core.evolution import load_evolve_config
+from bolero_app.evolution import load_evolve_config
 
 
 def _shrink(folder, name: str, evaluations: int) -> None:

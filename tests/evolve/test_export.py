@@ -8,7 +8,7 @@ import yaml
 from evolve_helpers import run_cli, tiny_run
 
 import bagel
-from bolero_core.evolution.export import C_BAGEL_NODE_TYPES, ExportError, to_c_bagel
+from bolero_app.evolution.export import C_BAGEL_NODE_TYPES, ExportError, to_c_bagel
 
 NODE_KEYS = {"id", "type", "name", "inputs", "outputs"}
 INPUT_KEYS = {"idx", "name", "type", "bias", "default"}

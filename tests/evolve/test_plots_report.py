@@ -8,7 +8,7 @@ import subprocess
 import pytest
 from evolve_helpers import is_mp4, is_png, run_cli, tiny_run
 
-from bolero_core.evolution.report import referenced_files
+from bolero_app.evolution.report import referenced_files
 
 GRAPH = "easy4_cpg.yml"  # a shipped graph, found by name
 
@@ -39,9 +39,9 @@ def test_plot_errors_are_one_line(capsys, tmp_path):
 
 
 def test_duty_factors_and_cycle_of_the_default_gait():
+    from bolero_app.evolution.episode_plots import duty_factors
     from locomotion_env import EnvConfig
     from locomotion_env.episode_record import cycle_period, record_episode
-    from locomotion_env.plots import duty_factors
 
     record = record_episode(_graph(), EnvConfig(max_time_ms=6000.0))
     assert cycle_period(record) == pytest.approx(1.4)  # the graph's 5/7 Hz
@@ -82,7 +82,7 @@ def test_report_renders_in_headless_chromium(tmp_path):
     run = tiny_run()
     index = run / "report" / "index.html"
     if not index.is_file():
-        from bolero_core.evolution.report import write_report
+        from bolero_app.evolution.report import write_report
 
         write_report(run, video_seconds=1.0)
     shot = tmp_path / "page.png"

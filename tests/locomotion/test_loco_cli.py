@@ -8,7 +8,7 @@ import pytest
 from loco_helpers import GRAPHS
 
 import locomotion_env as le
-from bolero_core.cli import main
+from bolero_app.cli import main
 
 pytest.importorskip("bagel")
 

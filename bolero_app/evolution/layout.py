@@ -23,7 +23,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from ..errors import BoleroError
+from bolero_core.errors import BoleroError
 
 __all__ = ["RunLayout", "RunError", "is_run_folder", "resolve_graph", "read_csv", "read_json"]
 
@@ -142,7 +142,7 @@ def resolve_graph(source: str | Path) -> Path:
     found = find_graph(path)
     if found is not None:
         return found
-    from ..errors import close_matches
+    from bolero_core.errors import close_matches
 
     raise RunError(f"{source}: no such graph file or results folder"
                    f"{close_matches(path.name, shipped_graph_names())}")

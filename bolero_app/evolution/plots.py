@@ -1,8 +1,8 @@
 """Plots of a run's logs: the learning curve and the species over generations.
 
-They read only the CSV files of a results folder (:mod:`bolero_core.evolution.layout`),
+They read only the CSV files of a results folder (:mod:`bolero_app.evolution.layout`),
 so they need neither MuJoCo nor SABRE. The gait plots, which simulate the best
-graph, are in :mod:`locomotion_env.plots`.
+graph, are in :mod:`bolero_app.evolution.episode_plots`.
 """
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """An open-loop graph (no INPUT nodes, e.g. the EASY4 CPG) as a tunable behaviour for any optimizer.
 
-``bagel.GraphBehavior`` requires the environment's observation vector to match the
+``bolero_core.representation.GraphBehavior`` requires the environment's observation vector to match the
 graph's inputs; a CPG has none, while the locomotion environment always offers its
 observations. :class:`OpenLoopGraphBehavior` ignores them, so that BOLeRo's optimizers
 (``cmaes_optimizer``, ...) can tune the declared parameters of the same graph that
@@ -9,7 +9,7 @@ SABRE evolves::
     BehaviorSearch:
       type: black_box_search
       behavior:
-        type: bolero_core.evolution.open_loop.OpenLoopGraphBehavior
+        type: open_loop_graph_behavior
         graph: easy4_cpg.yml
       optimizer:
         type: cmaes_optimizer
@@ -24,7 +24,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import BoleroError
-from ..representation.base import BlackBoxBehavior
+from .base import BlackBoxBehavior
 
 __all__ = ["OpenLoopGraphBehavior"]
 
@@ -44,21 +44,21 @@ class OpenLoopGraphBehavior(BlackBoxBehavior):
 
     Attributes
     ----------
-    behavior : bagel.GraphBehavior
+    behavior : bolero_core.representation.GraphBehavior
         The wrapped behaviour (its parameter vector is this one's).
     parameter_names : list of str
         Names of the parameters.
     """
 
     def __init__(self, graph: Any, clip: bool = True, config_dir: str | None = None) -> None:
-        from bagel import GraphBehavior
+        from .graph_behavior import GraphBehavior
 
         if isinstance(graph, str | Path):
             graph = _find(Path(graph), config_dir)
         self.behavior = GraphBehavior(graph, parameters="declared", clip=clip)
         if self.behavior.input_names:
             raise BoleroError(f"the graph has inputs ({', '.join(self.behavior.input_names)}); "
-                              "use bagel.GraphBehavior for a closed-loop graph")
+                              "use bolero_core.representation.GraphBehavior for a closed-loop graph")
         self.parameter_names = self.behavior.parameter_names
         self._outputs = np.zeros(len(self.behavior.output_names))
 
@@ -69,7 +69,7 @@ class OpenLoopGraphBehavior(BlackBoxBehavior):
                               f"{len(self.behavior.output_names)} outputs")
 
     def set_meta_parameters(self, keys: Sequence[str], meta_parameters: Sequence) -> None:
-        """Set graph parameters by name (see ``bagel.GraphBehavior.set_meta_parameters``)."""
+        """Set graph parameters by name (see ``bolero_core.representation.GraphBehavior.set_meta_parameters``)."""
         self.behavior.set_meta_parameters(keys, meta_parameters)
 
     def set_inputs(self, inputs: np.ndarray) -> None:
@@ -101,8 +101,11 @@ class OpenLoopGraphBehavior(BlackBoxBehavior):
 
 
 def _find(path: Path, config_dir: str | None) -> Path:
-    from .layout import resolve_graph
+    from bolero_data import find_graph
 
     if not path.is_absolute() and config_dir is not None and (Path(config_dir) / path).is_file():
         return Path(config_dir) / path
-    return resolve_graph(path)
+    found = find_graph(path)
+    if found is None:
+        raise BoleroError(f"{path}: no such graph file or shipped graph")
+    return found

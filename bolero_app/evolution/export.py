@@ -14,7 +14,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from ..errors import BoleroError
+from bolero_core.errors import BoleroError
 
 __all__ = ["C_BAGEL_NODE_TYPES", "ExportError", "to_c_bagel", "export_c_bagel", "check_c_bagel"]
 

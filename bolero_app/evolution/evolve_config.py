@@ -27,7 +27,7 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
-from ..errors import ConfigError, close_matches
+from bolero_core.errors import ConfigError, close_matches
 
 __all__ = ["EvolveConfig", "load_evolve_config", "default_evolve_config_path", "EVOLVE_KEYS",
            "SEARCH_TYPES", "ENVIRONMENT_TYPES"]
@@ -42,7 +42,7 @@ _SECTIONS = ("BehaviorSearch", "Environment", "Controller", "Evolve")
 
 
 def default_evolve_config_path() -> Path:
-    """The embedded default of ``bolero evolve`` (``bolero_core/evolution/evolve_default.yml``)."""
+    """The embedded default of ``bolero evolve`` (``bolero_app/evolution/evolve_default.yml``)."""
     return Path(__file__).resolve().parent / "evolve_default.yml"
 
 
@@ -225,8 +225,8 @@ def load_evolve_config(path: str | Path | None = None) -> EvolveConfig:
     ConfigError, SabreConfigError, EnvConfigError
         For an unknown section or key, or a bad value (file, line and key named).
     """
-    from ..config import load
-    from ..controller import canonical_options
+    from bolero_core.config import load
+    from bolero_core.controller import canonical_options
 
     path = default_evolve_config_path() if path is None else Path(path)
     loaded = load(path)

@@ -61,9 +61,8 @@ class GraphLocomotionTask:
     def task(self) -> Any:
         """The ``locomotion_env.LocomotionTask`` of this process."""
         if self._task is None:
+            from bolero_core.parallel import worker_threads
             from locomotion_env import LocomotionTask
-
-            from ..parallel import worker_threads
 
             n = worker_threads() if self.nthread is None else self.nthread
             self._task = LocomotionTask(self.env_config, nthread=n)

@@ -71,7 +71,7 @@ def collect_metadata(seed: int, command: list[str] | None = None, **extra: Any) 
         ``available_cores``, ``load_average`` (1, 5, 15 min at the start),
         ``packages`` (versions), ``git_commit``, plus ``extra``.
     """
-    from ..parallel import available_cores
+    from bolero_core.parallel import available_cores
 
     try:
         load = list(os.getloadavg())

@@ -2,8 +2,7 @@
 
 The behaviour's parameter vector is the graph's parameter view (the declared, bounded
 parameters by default, or every weight, bias and default); its inputs and outputs are the
-graph's INPUT and OUTPUT nodes in file order. Importing this module needs bolero_core (part of
-pybolero); ``import bagel`` alone does not import it.
+graph's INPUT and OUTPUT nodes in file order. It lives above bagel, which stays standalone.
 """
 
 from __future__ import annotations
@@ -14,15 +13,12 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import BagelError, did_you_mean
-from .io import load_graph
-from .model import Graph
-from .parameters import ParameterView
+from bagel.errors import BagelError, did_you_mean
+from bagel.io import load_graph
+from bagel.model import Graph
+from bagel.parameters import ParameterView
 
-try:
-    from bolero_core.representation import BlackBoxBehavior
-except ImportError as exc:  # pragma: no cover - pybolero always ships bolero_core
-    raise ImportError("bagel.GraphBehavior needs bolero_core: pip install pybolero") from exc
+from .base import BlackBoxBehavior
 
 __all__ = ["GraphBehavior", "PARAMETER_SETS"]
 

@@ -169,7 +169,7 @@ def write_report(run: str | Path, *, video_seconds: float = 4.0, width: int = 32
     RunError
         If ``run`` is not a results folder or has no finished generation.
     """
-    from locomotion_env import plots as gait_plots
+    from bolero_app.evolution import episode_plots as gait_plots
 
     from . import plots as run_plots
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from ..errors import BoleroError
+from bolero_core.errors import BoleroError
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure

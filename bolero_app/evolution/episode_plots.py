@@ -14,8 +14,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from .episode_record import EpisodeRecord, cycle_period, leg_points
-from .errors import LocomotionError
+from locomotion_env.episode_record import EpisodeRecord, cycle_period, leg_points
+from locomotion_env.errors import LocomotionError
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
@@ -34,7 +34,7 @@ def leg_color(leg: str, index: int) -> str:
 
 def _finish(fig: Figure, path: str | Path | None) -> Figure:
     if path is not None:
-        from bolero_core.evolution.figures import save_figure
+        from .figures import save_figure
 
         save_figure(fig, path)
     return fig
@@ -86,7 +86,7 @@ def plot_gait(record: EpisodeRecord, path: str | Path | None = None, *,
     window : (float, float), optional
         Time range shown (s); default four gait cycles after the countdown.
     """
-    from bolero_core.evolution.figures import new_figure
+    from .figures import new_figure
 
     _check(record, "gait")
     t0, t1 = window or default_window(record)
@@ -119,7 +119,7 @@ def plot_gait(record: EpisodeRecord, path: str | Path | None = None, *,
 def plot_joints(record: EpisodeRecord, path: str | Path | None = None, *,
                 window: tuple[float, float] | None = None) -> Figure:
     """Joint angles per leg over time (solid: measured; dashed: commanded, for open loop)."""
-    from bolero_core.evolution.figures import new_figure
+    from .figures import new_figure
 
     _check(record, "joints")
     t0, t1 = window or default_window(record)
@@ -151,7 +151,7 @@ def plot_joints(record: EpisodeRecord, path: str | Path | None = None, *,
 
 def plot_body(record: EpisodeRecord, path: str | Path | None = None) -> Figure:
     """Torso height, roll, pitch and forward speed over the whole episode."""
-    from bolero_core.evolution.figures import new_figure
+    from .figures import new_figure
 
     _check(record, "body")
     s = record.signals
@@ -197,7 +197,7 @@ def plot_sideview(record: EpisodeRecord, path: str | Path | None = None, *,
     start : float, optional
         Start of the cycle (s); default the last full cycle of the episode.
     """
-    from bolero_core.evolution.figures import new_figure
+    from .figures import new_figure
 
     _check(record, "side view")
     if frames < 2:

@@ -1,6 +1,6 @@
 """``bolero evolve`` and ``bolero report``: locomotion evolution and its results.
 
-The work is done by :mod:`bolero_core.evolution`; these commands parse options, show
+The work is done by :mod:`bolero_app.evolution`; these commands parse options, show
 progress on stderr and print the results folder on stdout (``docs/evolve.md``).
 """
 

@@ -39,13 +39,13 @@ def run_cmd(
 
     import numpy as np
 
-    from ..config import build_controller, load, resolved_config
-    from ..controller import ContextualController
+    from bolero_core.config import build_controller, load, resolved_config
+    from bolero_core.controller import ContextualController
 
     loaded = load(config)
     options: dict[str, Any] = {}
     if workers is not None:
-        from ..parallel import make_evaluator
+        from bolero_core.parallel import make_evaluator
 
         options["evaluator"] = partial(make_evaluator, workers=workers)
     controller = build_controller(loaded, **options)

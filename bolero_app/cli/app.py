@@ -18,7 +18,7 @@ app = typer.Typer(
 )
 
 # Errors from these packages that derive from ValueError are user errors.
-USER_ERROR_MODULES = ("bagel", "sabre", "locomotion_env", "bolero_core")
+USER_ERROR_MODULES = ("bagel", "sabre", "locomotion_env", "bolero_core", "bolero_app")
 
 
 def is_user_error(exc: BaseException) -> bool:

@@ -5,7 +5,7 @@ generation it can write the logs, the best graphs and a checkpoint, report
 progress, and stop cleanly: on SABRE's own criteria (evaluations, generations,
 target fitness), on the wall-time limit (before a generation that would not fit),
 or when a :class:`StopFlag` is set (Ctrl-C; see :func:`sigint_stops`). The
-folder layout is described in :mod:`bolero_core.evolution.layout`.
+folder layout is described in :mod:`bolero_app.evolution.layout`.
 
 Within one generation the order is: evaluate, ``tell``, write the logs and best
 graphs, then the checkpoint (atomic). A checkpoint therefore always has its logs;
@@ -257,7 +257,8 @@ class EvolutionRun:
     # --- the loop ---------------------------------------------------------------------------
 
     def _make_evaluator(self) -> Any:
-        from ..parallel import make_evaluator
+        from bolero_core.parallel import make_evaluator
+
         from .evolve_task import GraphLocomotionTask
 
         return make_evaluator(GraphLocomotionTask(self.config.env), workers=self.workers,
@@ -434,7 +435,7 @@ class EvolutionRun:
 
 def _workers(workers: int | None, dask: str | None) -> int | None:
     """The number of local worker processes a run uses (None on Dask)."""
-    from ..parallel import available_cores
+    from bolero_core.parallel import available_cores
 
     if dask is not None:
         return None

@@ -84,7 +84,7 @@ def gait_cmd(source: str = _SOURCE, output: Path = _OUT, config: Path = _CONFIG,
              start: float = typer.Option(None, "--start", help="Start of the window shown (s)."),
              end: float = typer.Option(None, "--end", help="End of the window shown (s).")) -> None:
     """Footfall diagram: stance and swing of each leg over time, with duty factors."""
-    from locomotion_env.plots import plot_gait
+    from bolero_app.evolution.episode_plots import plot_gait
 
     from ..evolution.figures import check_figure_path
 
@@ -99,7 +99,7 @@ def joints_cmd(source: str = _SOURCE, output: Path = _OUT, config: Path = _CONFI
                start: float = typer.Option(None, "--start", help="Start of the window shown (s)."),
                end: float = typer.Option(None, "--end", help="End of the window shown (s).")) -> None:
     """Joint angles per leg over time, measured and (for open loop) commanded."""
-    from locomotion_env.plots import plot_joints
+    from bolero_app.evolution.episode_plots import plot_joints
 
     from ..evolution.figures import check_figure_path
 
@@ -112,7 +112,7 @@ def joints_cmd(source: str = _SOURCE, output: Path = _OUT, config: Path = _CONFI
 def body_cmd(source: str = _SOURCE, output: Path = _OUT, config: Path = _CONFIG,
              seconds: float = _SECONDS) -> None:
     """Torso height, roll, pitch and forward speed over the episode."""
-    from locomotion_env.plots import plot_body
+    from bolero_app.evolution.episode_plots import plot_body
 
     from ..evolution.figures import check_figure_path
 
@@ -128,7 +128,7 @@ def sideview_cmd(source: str = _SOURCE, output: Path = _OUT, config: Path = _CON
                  start: float = typer.Option(None, "--start",
                                              help="Start of the cycle (s) [default: the last].")) -> None:
     """The paper's Figure 6: torso and legs from the side over one control cycle."""
-    from locomotion_env.plots import plot_sideview
+    from bolero_app.evolution.episode_plots import plot_sideview
 
     from ..evolution.figures import check_figure_path
 

@@ -1,0 +1,5 @@
+"""Allow ``python -m bolero_app.cli``."""
+
+from . import main
+
+main()

@@ -1,5 +1,0 @@
-"""Allow ``python -m bolero_core.cli``."""
-
-from . import main
-
-main()
