@@ -1,12 +1,15 @@
 # Evolved EASY4 controller: SABRE in fixed-structure mode (parameters only), seed 1, from
 # graphs/easy4_cpg.yml, 2000 evaluations, made by
 #   python benchmarks/locomotion/run_locomotion.py --seeds 3 --budget-evals 2000 --population 20
-# (2026-12-13; the overall best of that run; docs/results.md#locomotion).
-# 30 s episode: paper fitness 8.442 (f_s 7.706, f_t1 0.560, f_t2 0.912; the default gait
-# scores 16.858), mean forward speed 0.283 m/s, 8.24 m in 30 s, 5.40 m in 20 s, no collision.
-# Robustness (30 s each, no collision in any): ground friction 0.7 -> 0.291 m/s, fitness 10.13;
-# friction 0.9 -> 0.278 m/s, 10.94; torso +10 % -> 0.272 m/s, 15.70; 5 start poses with 0.05 rad
-# of noise per joint -> 0.271 to 0.284 m/s, fitness 8.89 to 10.35.
+# (2026-12-13 under mujoco 4.0.1, where it scored 8.442; the overall best of that run;
+# docs/results.md#locomotion).
+# Figures below measured under mujoco 4.1.0 (2026-12-17; bolero eval easy4_evolved.yml and
+# bolero eval easy4_evolved.yml --robust 5); another MuJoCo release moves them.
+# 30 s episode: paper fitness 9.103 (f_s 8.357, f_t1 0.567, f_t2 0.924; the default gait
+# scores 16.858), mean forward speed 0.281 m/s, 8.18 m in 30 s, 5.41 m in 20 s, no collision.
+# Robustness (30 s each, no collision in any): ground friction 0.7 -> 0.289 m/s, fitness 8.91;
+# friction 0.9 -> 0.280 m/s, 8.57; torso +10 % -> 0.272 m/s, 15.33; 5 start poses with 0.05 rad
+# of noise per joint (seeds 1 to 5) -> 0.271 to 0.284 m/s, fitness 8.83 to 11.46.
 # Replay: bolero replay easy4_evolved.yml --video walk.mp4
 nodes:
 - id: 1

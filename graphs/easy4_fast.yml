@@ -1,13 +1,17 @@
 # Fast EASY4 trot (beyond the paper): 1.0 Hz, duty 0.55, all legs one tied pattern with trot offsets.
 # Made by benchmarks/locomotion/tune_start_gait.py from graphs/easy4_cpg.yml in six rounds
-# (docs/results.md#beyond-the-paper-a-05-ms-gait); the pattern may ask a joint for up to 2 rad/s,
-# the servos (no-load speed 1.047 rad/s) saturate; the largest joint speed seen is 1.34 rad/s.
-# 30 s episode: paper fitness 12.114 (f_s 11.307, f_t1 0.558, f_t2 1.055),
-# mean forward speed 0.504 m/s, 14.83 m in 30 s, 9.87 m in 20 s, no collision;
-# it drifts 2.5 m sideways and turns 0.29 rad in 30 s (open loop, no heading feedback).
-# Robustness (30 s each, no collision in any): friction 0.7 -> 0.514 m/s, fitness 11.04;
-# friction 0.9 -> 0.504 m/s, 12.32; torso +10 % -> 0.502 m/s, 13.89; 60 start poses with 0.05 rad
-# of noise per joint (seeds 1 to 60; 1 to 16 were used in tuning) -> 0.486 to 0.514 m/s.
+# (docs/results.md#beyond-the-paper-a-05-ms-gait; 2026-12-13 under mujoco 4.0.1, where it scored
+# 12.114); the pattern may ask a joint for up to 2 rad/s, the servos (no-load speed 1.047 rad/s)
+# saturate; the largest joint speed in the nominal episode is 1.31 rad/s.
+# Figures below measured under mujoco 4.1.0 (2026-12-17; bolero eval easy4_fast.yml and
+# bolero eval easy4_fast.yml --robust 60); another MuJoCo release moves them.
+# 30 s episode: paper fitness 12.699 (f_s 11.892, f_t1 0.559, f_t2 1.056),
+# mean forward speed 0.504 m/s, 14.82 m in 30 s, 9.87 m in 20 s, no collision;
+# it drifts 2.5 m sideways and turns 0.27 rad in 30 s (open loop, no heading feedback).
+# Robustness (30 s each, no collision in any): friction 0.7 -> 0.514 m/s, fitness 10.86;
+# friction 0.9 -> 0.505 m/s, 11.51; torso +10 % -> 0.503 m/s, 13.32; 60 start poses with 0.05 rad
+# of noise per joint (seeds 1 to 60; 1 to 16 were used in tuning) -> 0.487 to 0.513 m/s,
+# fitness 9.39 to 14.77.
 # Replay: bolero replay easy4_fast.yml --video fast.mp4
 nodes:
 - id: 1
