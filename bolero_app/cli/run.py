@@ -4,8 +4,9 @@ The results go to an output folder (``--out``; default
 ``runs/<config-stem>-<timestamp>`` under the current folder): ``feedbacks.csv``
 (feedback per episode), ``best_parameters.npy`` (when the best behaviour has a
 parameter vector), the search's own results (``write_results``, when the
-Controller's ``log_results`` is on) and ``config.yml`` (the resolved config).
-Progress is shown on stderr.
+Controller's ``log_results`` is on), ``config.yml`` (the resolved config) and
+``metadata.json`` (package versions, machine, seed, start and end time, as for
+``bolero evolve``). Progress is shown on stderr.
 """
 
 from __future__ import annotations
@@ -42,6 +43,8 @@ def run_cmd(
     from bolero_core.config import build_controller, load, resolved_config
     from bolero_core.controller import ContextualController
 
+    from ..evolution.metadata import collect_metadata
+
     loaded = load(config)
     options: dict[str, Any] = {}
     if workers is not None:
@@ -50,6 +53,7 @@ def run_cmd(
         options["evaluator"] = partial(make_evaluator, workers=workers)
     controller = build_controller(loaded, **options)
     out_dir = out if out is not None else default_output_dir(config)
+    metadata = collect_metadata(getattr(controller, "seed", 0), workers=workers)
     best = [-np.inf]
 
     def record_best(feedback) -> float:
@@ -65,7 +69,7 @@ def run_cmd(
         controller.close()
     contextual = isinstance(controller, ContextualController)
     written = write_run_results(controller, feedbacks, out_dir,
-                                resolved_config(loaded, contextual=contextual))
+                                resolved_config(loaded, contextual=contextual), metadata)
     if not quiet:
         console.print(f"{len(feedbacks)} episodes, best feedback {best[0]:.6g}; "
                       f"results in {out_dir} ({', '.join(sorted(written))})", highlight=False)
@@ -103,7 +107,8 @@ def _atomic_write(path: Path, data: bytes) -> None:
     os.replace(tmp, path)
 
 
-def write_run_results(controller, feedbacks, out_dir: Path, resolved: dict) -> list[str]:
+def write_run_results(controller, feedbacks, out_dir: Path, resolved: dict,
+                      metadata: dict | None = None) -> list[str]:
     """Store a finished run in ``out_dir`` and return the names written.
 
     Parameters
@@ -116,9 +121,14 @@ def write_run_results(controller, feedbacks, out_dir: Path, resolved: dict) -> l
         Output folder (created).
     resolved : dict
         The resolved configuration, stored as ``config.yml``.
+    metadata : dict, optional
+        :func:`~bolero_app.evolution.metadata.collect_metadata` of the run's start, stored
+        as ``metadata.json`` with its end time and status "finished" (default: collected now).
     """
     import numpy as np
     import yaml
+
+    from ..evolution.metadata import collect_metadata, now_iso, write_json
 
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -151,6 +161,11 @@ def write_run_results(controller, feedbacks, out_dir: Path, resolved: dict) -> l
     _atomic_write(out_dir / "config.yml",
                   yaml.safe_dump(_plain(resolved), sort_keys=False).encode())
     written.append("config.yml")
+
+    if metadata is None:
+        metadata = collect_metadata(getattr(controller, "seed", 0))
+    write_json(out_dir / "metadata.json", {**metadata, "end_time": now_iso(), "status": "finished"})
+    written.append("metadata.json")
     return written
 
 

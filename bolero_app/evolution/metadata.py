@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import os
 import platform
+import re
 import socket
 import subprocess
 import sys
@@ -15,9 +16,13 @@ from typing import Any
 
 __all__ = ["PACKAGES", "package_versions", "collect_metadata", "now_iso", "write_json"]
 
-#: Distributions whose versions a run records.
+#: Where the recorded versions start when pybolero itself is not installed (a bare source
+#: tree); an installed pybolero starts from its own requirements instead.
 PACKAGES = ("pybolero", "mujoco", "numpy", "scipy", "deap", "cma", "networkx", "pyyaml",
-            "matplotlib", "dask", "distributed", "typer", "rich", "imageio", "imageio-ffmpeg")
+            "matplotlib", "movement-primitives", "pytransform3d", "gymnasium", "dask",
+            "distributed", "typer", "rich", "imageio", "imageio-ffmpeg")
+_REQUIREMENT = re.compile(r"\s*([A-Za-z0-9][A-Za-z0-9._-]*)\s*(?:\[([^\]]*)\])?")
+_EXTRA = re.compile(r"""extra\s*==\s*['"]([^'"]+)['"]""")
 
 
 def now_iso() -> str:
@@ -25,15 +30,77 @@ def now_iso() -> str:
     return datetime.now(UTC).isoformat(timespec="seconds")
 
 
-def package_versions(names: tuple[str, ...] = PACKAGES) -> dict[str, str | None]:
-    """Installed version of each distribution (None when it is not installed)."""
-    out: dict[str, str | None] = {}
-    for name in names:
-        try:
-            out[name] = importlib_metadata.version(name)
-        except importlib_metadata.PackageNotFoundError:
-            out[name] = None
+def _normalise(name: str) -> str:
+    """A distribution name in PEP 503 form (``PyYAML`` -> ``pyyaml``, ``a_b`` -> ``a-b``)."""
+    return re.sub(r"[-_.]+", "-", name).lower()
+
+
+def _installed() -> dict[str, importlib_metadata.Distribution]:
+    """Installed distributions by normalised name (the first on ``sys.path`` wins, as for
+    imports)."""
+    found: dict[str, importlib_metadata.Distribution] = {}
+    for dist in importlib_metadata.distributions():
+        name = dist.metadata["Name"]
+        if name:
+            found.setdefault(_normalise(name), dist)
+    return found
+
+
+def _requirements(dist: importlib_metadata.Distribution,
+                  extras: frozenset[str] | None) -> list[tuple[str, frozenset[str]]]:
+    """What ``dist`` requires: (normalised name, extras asked of it) pairs.
+
+    ``extras`` names the extras of ``dist`` whose requirements count too (None: all).
+    Other environment markers are not evaluated: the caller keeps only what is installed.
+    """
+    out = []
+    for req in dist.requires or []:
+        spec, _, marker = req.partition(";")
+        extra = _EXTRA.search(marker)
+        if extra and extras is not None and _normalise(extra.group(1)) not in extras:
+            continue
+        match = _REQUIREMENT.match(spec)
+        if match:
+            asked = frozenset(_normalise(e) for e in (match.group(2) or "").split(",") if e.strip())
+            out.append((_normalise(match.group(1)), asked))
     return out
+
+
+def package_versions(names: tuple[str, ...] | None = None) -> dict[str, str | None]:
+    """Version of every distribution a run can use, by normalised name, sorted.
+
+    Parameters
+    ----------
+    names : tuple of str, optional
+        The distributions to start from. Default: pybolero and everything it requires,
+        its extras too (e.g. scikit-optimize for ``skopt_optimizer``), or :data:`PACKAGES`
+        when pybolero is not installed.
+
+    Returns
+    -------
+    versions : dict
+        Every start distribution (None when it is not installed) and every installed
+        distribution they require, transitively, with the extras they ask for
+        (``dask[distributed]`` brings ``distributed``).
+    """
+    installed = _installed()
+    if names is None:
+        own = installed.get("pybolero")
+        todo = ([("pybolero", frozenset())] + _requirements(own, extras=None) if own is not None
+                else [(_normalise(n), frozenset()) for n in PACKAGES])
+    else:
+        todo = [(_normalise(n), frozenset()) for n in names]
+    out: dict[str, str | None] = {name: None for name, _ in todo}
+    seen: set[tuple[str, frozenset[str]]] = set()
+    while todo:
+        name, extras = todo.pop()
+        dist = installed.get(name)
+        if dist is None or (name, extras) in seen:
+            continue
+        seen.add((name, extras))
+        out[name] = dist.version
+        todo.extend(dep for dep in _requirements(dist, extras) if dep[0] in installed)
+    return dict(sorted(out.items()))
 
 
 def _git_commit() -> str | None:
@@ -69,7 +136,8 @@ def collect_metadata(seed: int, command: list[str] | None = None, **extra: Any) 
         ``seed``, ``command``, ``start_time`` (UTC), ``end_time`` (None until the end),
         ``status``, ``python``, ``platform``, ``hostname``, ``cpu_count``,
         ``available_cores``, ``load_average`` (1, 5, 15 min at the start),
-        ``packages`` (versions), ``git_commit``, plus ``extra``.
+        ``packages`` (:func:`package_versions`: pybolero and every distribution it uses),
+        ``git_commit``, plus ``extra``.
     """
     from bolero_core.parallel import available_cores
 
