@@ -57,8 +57,13 @@ def test_benchmark_script_tiny_budget(tmp_path):
     assert mod.main(["--seeds", "1", "--budget-evals", "4", "--population", "2",
                      "--max-time-ms", "1500", "--distance-seconds", "1.5", "--noise-seeds", "1", "--workers", "1",
                      "--out", str(out)]) == 0
-    for name in ("table.md", "table.csv", "learning_curves.png", "robustness.md", "best.yml"):
+    for name in ("table.md", "table.csv", "learning_curves.png", "robustness.md", "best.yml",
+                 "metadata.json"):
         assert (out / name).is_file(), name
+    import json
+
+    packages = json.loads((out / "metadata.json").read_text(encoding="utf-8"))["packages"]
+    assert packages["mujoco"] and packages["mujoco-core"] and packages["cma"] and packages["deap"]
     with open(out / "table.csv", encoding="utf-8") as fh:
         rows = list(csv.DictReader(fh))
     runs = [r for r in rows if r["seed"] != "median"]

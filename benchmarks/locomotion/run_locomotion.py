@@ -14,7 +14,9 @@ the same number of evaluations per seed; all are scored by the paper's fitness
 - ``best_gait.png`` and ``best_sideview.png`` (the paper's Figure 6) of the overall best;
 - ``robustness.md`` / ``robustness.csv``: the overall best re-evaluated with ground
   friction 0.7 and 0.9, a 10 % heavier torso and noisy start poses;
-- ``runs/``: one CSV per run (every evaluation) and each run's best graph.
+- ``runs/``: one CSV per run (every evaluation) and each run's best graph;
+- ``metadata.json``: every package's version, the machine and the command, as for
+  ``bolero evolve``.
 
 Full version (6 to 9 minutes per run on a quiet 2-core machine; docs/results.md)::
 
@@ -334,6 +336,10 @@ def main(argv: list[str] | None = None) -> int:
     env = EnvConfig().replace(MaxTime=args.max_time_ms)
     out = args.out
     out.mkdir(parents=True, exist_ok=True)
+    from bolero_app.evolution.metadata import collect_metadata, write_json
+
+    # every package's version: the searches' numbers depend on mujoco, numpy, deap and cma
+    write_json(out / "metadata.json", collect_metadata(args.seeds[0], seeds=list(args.seeds)))
     load0 = os.getloadavg()[0]
     started = time.strftime("%Y-%m-%d %H:%M")
     print(f"budget {args.budget_evals} evaluations per run, population {args.population}, "
