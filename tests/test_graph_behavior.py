@@ -1,4 +1,5 @@
-"""bolero_core GraphBehavior: a BAGEL graph as a bolero_core BlackBoxBehavior."""
+"""bolero_core GraphBehavior: a BAGEL graph as a bolero_core BlackBoxBehavior (and its
+``ignore_inputs`` alias OpenLoopGraphBehavior)."""
 
 from __future__ import annotations
 
@@ -9,7 +10,8 @@ import numpy as np
 import pytest
 
 import bagel
-from bolero_core.representation import BlackBoxBehavior, GraphBehavior
+from bolero_core.registry import make
+from bolero_core.representation import BlackBoxBehavior, GraphBehavior, OpenLoopGraphBehavior
 
 ROOT = Path(__file__).resolve().parent.parent
 DEFAULT = ROOT / "graphs" / "easy4_cpg.yml"
@@ -134,3 +136,74 @@ def test_default_cpg_as_behavior_and_pickle():
     view = bagel.ParameterView(ref, declared_only=True)
     view.set(p)
     np.testing.assert_array_equal(first, ref.compile().run(np.zeros((50, 0))))
+
+
+def test_default_construction_is_an_empty_graph_that_follows_the_protocol():
+    # BOLeRo's conformance checks build every behaviour without arguments and step it
+    # with no inputs and no outputs
+    for cls in (GraphBehavior, OpenLoopGraphBehavior):
+        beh = cls()
+        beh.init(0, 0)
+        beh.set_meta_parameters([], [])
+        assert beh.can_step()
+        beh.set_inputs(np.array([]))
+        beh.step()
+        beh.get_outputs(np.array([]))
+        assert beh.get_n_params() == 0
+        assert beh.get_params().shape == (0,)
+        clone = pickle.loads(pickle.dumps(beh))
+        assert clone.output_names == [] and clone.input_names == []
+    with pytest.raises(bagel.BagelError, match="16 actions, the graph has 0 outputs"):
+        OpenLoopGraphBehavior().init(3, 16)
+
+
+def test_ignore_inputs_accepts_any_observation_and_ignores_it():
+    beh = GraphBehavior(DEFAULT, ignore_inputs=True)
+    beh.init(53, 16)  # the locomotion environment's observations
+    with pytest.raises(bagel.BagelError, match="takes 15 actions, the graph has 16 outputs"):
+        beh.init(53, 15)
+    rng = np.random.default_rng(0)
+    beh.reset()
+    out = np.empty((40, 16))
+    for t in range(40):
+        beh.set_inputs(rng.standard_normal(53))
+        beh.step()
+        beh.get_outputs(out[t])
+    np.testing.assert_array_equal(out, bagel.load_graph(DEFAULT).compile().run(np.zeros((40, 0))))
+    strict = GraphBehavior(DEFAULT)
+    with pytest.raises(bagel.BagelError, match="53 outputs and 16 inputs"):
+        strict.init(53, 16)
+
+
+def test_ignore_inputs_refuses_a_graph_that_reads_inputs(small):
+    with pytest.raises(bagel.BagelError, match="ignore_inputs=True needs a graph without "
+                                               "inputs, but this one reads x"):
+        GraphBehavior(small, ignore_inputs=True)
+    with pytest.raises(bagel.BagelError, match="reads x"):
+        OpenLoopGraphBehavior(small)
+
+
+def test_open_loop_graph_behavior_is_graph_behavior_with_ignore_inputs_and_clip():
+    alias = OpenLoopGraphBehavior(DEFAULT)
+    assert isinstance(alias, GraphBehavior)
+    assert alias.ignore_inputs and alias.clip and alias.parameters == "declared"
+    plain = GraphBehavior(DEFAULT, ignore_inputs=True, clip=True)
+    p = plain.get_params() + 10.0  # far outside the bounds: both clip
+    alias.set_params(p)
+    plain.set_params(p)
+    np.testing.assert_array_equal(alias.get_params(), plain.get_params())
+    np.testing.assert_array_equal(_episode(alias, np.zeros((30, 5))),
+                                  _episode(plain, np.zeros((30, 5))))
+    built = make("open_loop_graph_behavior", graph="easy4_cpg.yml")
+    assert type(built) is OpenLoopGraphBehavior
+    assert type(make("graph_behavior", graph="easy4_cpg.yml", ignore_inputs=True)) is GraphBehavior
+
+
+def test_graph_files_are_found_next_to_the_config_then_as_given_then_shipped(tmp_path, small):
+    (tmp_path / "mine.yml").write_text(SMALL)
+    beh = GraphBehavior("mine.yml", config_dir=str(tmp_path))
+    assert beh.parameter_names == GraphBehavior(small).parameter_names
+    shipped = GraphBehavior("easy4_cpg.yml", config_dir=str(tmp_path))
+    assert shipped.get_n_params() == GraphBehavior(DEFAULT).get_n_params()
+    with pytest.raises(bagel.BagelError, match="nope.yml: no such graph file or shipped graph"):
+        GraphBehavior("nope.yml", config_dir=str(tmp_path))

@@ -1,8 +1,24 @@
 """Any BAGEL graph as a bolero_core :class:`~bolero_core.representation.BlackBoxBehavior`.
 
-The behaviour's parameter vector is the graph's parameter view (the declared, bounded
-parameters by default, or every weight, bias and default); its inputs and outputs are the
-graph's INPUT and OUTPUT nodes in file order. It lives above bagel, which stays standalone.
+The one adapter between bagel and BOLeRo's interfaces; it lives above bagel, which stays
+standalone. The behaviour's parameter vector is the graph's parameter view (the declared,
+bounded parameters by default, or every weight, bias and default); its inputs and outputs
+are the graph's INPUT and OUTPUT nodes in file order. With ``ignore_inputs=True`` an
+open-loop graph (no INPUT nodes, such as the EASY4 CPG) runs in an environment that offers
+observations anyway, so that BOLeRo's optimizers can tune the graph that SABRE evolves::
+
+    BehaviorSearch:
+      type: black_box_search
+      behavior:
+        type: graph_behavior
+        graph: easy4_cpg.yml
+        ignore_inputs: true
+        clip: true
+      optimizer:
+        type: cmaes_optimizer
+
+(``type: open_loop_graph_behavior`` is the same with ``ignore_inputs`` and ``clip`` on,
+see :mod:`bolero_core.representation.open_loop_graph`.)
 """
 
 from __future__ import annotations
@@ -17,6 +33,7 @@ from bagel.errors import BagelError, did_you_mean
 from bagel.io import load_graph
 from bagel.model import Graph
 from bagel.parameters import ParameterView
+from bolero_data import find_graph
 
 from .base import BlackBoxBehavior
 
@@ -29,10 +46,16 @@ PARAMETER_SETS = ("declared", "all")
 class GraphBehavior(BlackBoxBehavior):
     """A BAGEL graph as a black-box behaviour for BOLeRo's optimizers.
 
+    Every argument has a default, so that the behaviour is default-constructible as
+    BOLeRo's conformance checks expect (construct, ``init(0, 0)``, step).
+
     Parameters
     ----------
-    graph : Graph or str or Path
-        The graph, or a graph file to load. A Graph is copied.
+    graph : Graph or str or Path, optional
+        The graph, or a graph file to load: looked up next to the configuration file
+        (``config_dir``), then as given, then among the shipped graphs
+        (``bolero_data.find_graph``). A Graph is copied. Default: an empty graph (no
+        inputs, outputs or parameters), which does nothing; give a graph for real use.
     parameters : {"declared", "all"}
         Which parameters form the vector: the ones in the graph's ``parameters:`` section
         (with their bounds), or every weight, bias and default (unbounded where undeclared).
@@ -42,6 +65,12 @@ class GraphBehavior(BlackBoxBehavior):
         Evaluator back-end.
     search_path : list of str, optional
         Extra folders for sub-graph files when ``graph`` is a path.
+    ignore_inputs : bool
+        If true, the environment's observations are ignored: :meth:`init` accepts any
+        number of them and :meth:`set_inputs` does nothing. Only for a graph without INPUT
+        nodes (an open-loop controller); a graph that reads inputs is refused.
+    config_dir : str, optional
+        Folder of the configuration file (the config runner sets it).
 
     Attributes
     ----------
@@ -55,27 +84,37 @@ class GraphBehavior(BlackBoxBehavior):
         Graph inputs and outputs, in the order of :meth:`set_inputs` / :meth:`get_outputs`.
     """
 
-    def __init__(self, graph: Graph | str | os.PathLike, parameters: str = "declared",
-                 clip: bool = False, backend: str = "compiled",
-                 search_path: list[str] | None = None) -> None:
+    ignore_inputs = False  # the value of instances pickled before the option existed
+
+    def __init__(self, graph: Graph | str | os.PathLike | None = None,
+                 parameters: str = "declared", clip: bool = False, backend: str = "compiled",
+                 search_path: list[str] | None = None, ignore_inputs: bool = False,
+                 config_dir: str | None = None) -> None:
         if parameters not in PARAMETER_SETS:
             raise BagelError(f"parameters must be one of {PARAMETER_SETS}, got {parameters!r}"
                              f"{did_you_mean(parameters, PARAMETER_SETS)}")
-        if isinstance(graph, str | os.PathLike | Path):
-            graph = load_graph(graph, search_path=search_path)
+        if graph is None:
+            graph = Graph()
+        elif isinstance(graph, str | os.PathLike | Path):
+            graph = load_graph(_find(Path(graph), config_dir), search_path=search_path)
         elif isinstance(graph, Graph):
             graph = graph.copy()
         else:
             raise BagelError(f"expected a Graph or a graph file, got {type(graph).__name__}")
+        if ignore_inputs and graph.input_names:
+            raise BagelError(f"ignore_inputs=True needs a graph without inputs, but this one "
+                             f"reads {', '.join(graph.input_names)}; use ignore_inputs=False "
+                             "and give it the environment's observations")
         self.graph = graph
         self.parameters = parameters
         self.clip = bool(clip)
         self.backend = backend
+        self.ignore_inputs = bool(ignore_inputs)
         self._build()
 
     def _build(self) -> None:
         view = ParameterView(self.graph, declared_only=self.parameters == "declared")
-        if self.parameters == "declared" and len(view) == 0:
+        if self.parameters == "declared" and len(view) == 0 and len(ParameterView(self.graph)):
             raise BagelError("the graph declares no parameters (no 'parameters:' section); "
                              "use parameters='all' to tune every weight, bias and default")
         self._view = view
@@ -105,11 +144,19 @@ class GraphBehavior(BlackBoxBehavior):
     def init(self, n_inputs: int, n_outputs: int) -> None:
         """Check that the environment's sizes match the graph's inputs and outputs.
 
+        With ``ignore_inputs`` only the outputs are checked.
+
         Raises
         ------
         BagelError
-            If ``n_inputs`` or ``n_outputs`` differs from the graph's.
+            If ``n_outputs`` (or, without ``ignore_inputs``, ``n_inputs``) differs from
+            the graph's.
         """
+        if self.ignore_inputs:
+            if n_outputs != len(self.output_names):
+                raise BagelError(f"the environment takes {n_outputs} actions, the graph has "
+                                 f"{len(self.output_names)} outputs")
+            return
         if n_inputs != len(self.input_names) or n_outputs != len(self.output_names):
             raise BagelError(f"the environment has {n_inputs} outputs and {n_outputs} inputs, "
                              f"the graph {len(self.input_names)} inputs "
@@ -140,7 +187,12 @@ class GraphBehavior(BlackBoxBehavior):
             self._build()
 
     def set_inputs(self, inputs: np.ndarray) -> None:
-        """Give the graph its next input values, shape (n_inputs,), in graph order."""
+        """Give the graph its next input values, shape (n_inputs,), in graph order.
+
+        With ``ignore_inputs`` the values (any number) are ignored.
+        """
+        if self.ignore_inputs:
+            return
         x = np.asarray(inputs, dtype=float).reshape(-1)
         if x.shape != self._inputs.shape:
             raise BagelError(f"expected inputs of shape {self._inputs.shape}, got {x.shape}")
@@ -185,3 +237,13 @@ class GraphBehavior(BlackBoxBehavior):
         self._ev.reset()
         self._inputs[:] = 0.0
         self._outputs = np.zeros(len(self.output_names))
+
+
+def _find(path: Path, config_dir: str | None) -> Path:
+    """A graph file next to the configuration file, else as given, else a shipped one."""
+    if not path.is_absolute() and config_dir is not None and (Path(config_dir) / path).is_file():
+        return Path(config_dir) / path
+    found = find_graph(path)
+    if found is None:
+        raise BagelError(f"{path}: no such graph file or shipped graph")
+    return found

@@ -6,7 +6,7 @@
 BehaviorSearch:
   type: black_box_search
   behavior:
-    type: open_loop_graph_behavior   # ignores the observations
+    type: open_loop_graph_behavior   # = graph_behavior with ignore_inputs: true, clip: true
     graph: easy4_cpg.yml               # next to this file, as given, or a shipped graph
   optimizer:
     type: cmaes_optimizer
