@@ -20,8 +20,9 @@ from .common import (
     evaluate_chunk,
     worker_threads,
 )
+from .dask_address import parse_dask_address
 from .errors import ParallelError
-from .factory import make_evaluator, parse_dask_address
+from .factory import make_evaluator
 from .pool import ProcessPoolEvaluator
 from .serial import SerialEvaluator
 

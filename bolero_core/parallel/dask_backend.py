@@ -38,8 +38,8 @@ from .common import (
     failure_fitness_of,
     has_batch_method,
 )
+from .dask_address import parse_dask_address
 from .errors import ParallelError
-from .factory import parse_dask_address
 
 __all__ = ["DaskEvaluator", "LOCAL_CLUSTER_CONFIG"]
 
