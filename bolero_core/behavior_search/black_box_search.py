@@ -11,7 +11,7 @@ import numpy as np
 from ..errors import BoleroError
 from ..optimizer.base import ContextualOptimizer, Optimizer
 from ..representation.base import BlackBoxBehavior
-from ..representation.baseline import DummyBehavior
+from ..representation.baseline import DummyBehavior, ParamsNotSetError
 from ..representation.hierarchical_behavior_template import HierarchicalBehaviorTemplate
 from .base import BehaviorSearch, ContextualBehaviorSearch, PickleResultsMixin
 
@@ -44,7 +44,9 @@ def build_component(spec: Any, base: type, role: str, **defaults: Any) -> Any:
     Raises
     ------
     BoleroError
-        If the mapping has no ``type`` or the result is not a ``base``.
+        If the mapping has no ``type``.
+    TypeError
+        If the result is not a ``base`` (as BOLeRo raises).
     """
     if isinstance(spec, Mapping):
         from ..registry import lookup
@@ -62,8 +64,9 @@ def build_component(spec: Any, base: type, role: str, **defaults: Any) -> Any:
                 kwargs[key] = value
         spec = factory(**kwargs)
     if not isinstance(spec, base):
-        raise BoleroError(
-            f"the {role} must be a {base.__name__}, got {spec!r} ({type(spec).__name__})"
+        raise TypeError(
+            f"the search expects instance of {base.__name__} as its {role}, got {spec!r} "
+            f"({type(spec).__name__})"
         )
     return spec
 
@@ -79,6 +82,13 @@ class _BlackBoxMixin:
         )
         self.n_params_ = self.behavior.get_n_params()
         self.params_ = np.zeros(self.n_params_)
+
+    def _behavior_params(self) -> np.ndarray | None:
+        """The behaviour's current parameters, or None when it has none yet."""
+        try:
+            return self.behavior.get_params()
+        except ParamsNotSetError:
+            return None
 
     def get_next_behavior(self) -> BlackBoxBehavior:
         """The behaviour with the optimizer's next candidate as parameters."""
@@ -129,7 +139,7 @@ class BlackBoxSearch(_BlackBoxMixin, PickleResultsMixin, BehaviorSearch):
     def init(self, n_inputs: int, n_outputs: int) -> None:
         self._init_behavior(n_inputs, n_outputs)
         self.optimizer = build_component(
-            self.optimizer, Optimizer, "optimizer", initial_params=self.behavior.get_params()
+            self.optimizer, Optimizer, "optimizer", initial_params=self._behavior_params()
         )
         self.optimizer.init(self.n_params_)
 
@@ -190,7 +200,7 @@ class ContextualBlackBoxSearch(_BlackBoxMixin, PickleResultsMixin, ContextualBeh
         self.n_context_dims_ = int(n_context_dims)
         self.optimizer = build_component(
             self.optimizer, ContextualOptimizer, "contextual optimizer",
-            initial_params=self.behavior.get_params(),
+            initial_params=self._behavior_params(),
         )
         self.optimizer.init(self.n_params_, self.n_context_dims_)
 

@@ -23,7 +23,7 @@ class NoOptimizer(Optimizer):
         self.initial_params = initial_params
 
     def init(self, n_params: int) -> None:
-        self.params_ = check_initial_params(self.initial_params, n_params)
+        self.params_ = check_initial_params(self.initial_params, n_params, allow_empty=True)
 
     def get_next_parameters(self, params: np.ndarray) -> None:
         params[:] = self.params_
@@ -64,7 +64,7 @@ class RandomOptimizer(Optimizer):
         self.random_state = random_state
 
     def init(self, n_params: int) -> None:
-        self.mean_ = check_initial_params(self.initial_params, n_params)
+        self.mean_ = check_initial_params(self.initial_params, n_params, allow_empty=True)
         cov = check_covariance(self.covariance, n_params)
         eigvals, eigvecs = np.linalg.eigh(cov)
         self.root_ = eigvecs * np.sqrt(np.maximum(eigvals, 0.0))

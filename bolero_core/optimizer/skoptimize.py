@@ -8,7 +8,10 @@ from ..errors import BoleroError
 from .base import Optimizer
 from .validation import check_feedback, check_random_state
 
-__all__ = ["SkOptOptimizer", "MissingDependencyError"]
+__all__ = ["SkOptOptimizer", "MissingDependencyError", "BASE_ESTIMATORS"]
+
+#: Surrogate models that skopt knows by name.
+BASE_ESTIMATORS = ("GP", "RF", "ET", "GBRT", "DUMMY")
 
 
 class MissingDependencyError(BoleroError, ImportError):
@@ -42,13 +45,22 @@ class SkOptOptimizer(Optimizer):
         Acquisition function: 'LCB', 'EI', 'PI' or 'gp_hedge'.
     acq_optimizer : str, optional (default: 'auto')
         'sampling', 'lbfgs' or 'auto' (lbfgs for a GP, sampling for the tree models).
-    random_state : int or numpy.random.Generator, optional
-        Seed; a Generator is turned into an integer seed for skopt.
+    random_state : int, numpy.random.Generator or RandomState, optional
+        Seed; a generator is turned into an integer seed for skopt.
+
+    Raises
+    ------
+    ValueError
+        If ``base_estimator`` is a name that skopt does not know (checked here,
+        not only in :meth:`init`).
     """
 
     def __init__(self, dimensions=None, base_estimator="GP", maximize: bool = True,
                  n_random_starts: int = 10, acq_func: str = "LCB", acq_optimizer: str = "auto",
                  random_state=None) -> None:
+        if isinstance(base_estimator, str) and base_estimator.upper() not in BASE_ESTIMATORS:
+            raise ValueError(f"unknown base_estimator parameter {base_estimator!r}, use one of "
+                             f"{list(BASE_ESTIMATORS)} or a regressor")
         self.dimensions = dimensions
         self.base_estimator = base_estimator
         self.maximize = maximize
@@ -93,3 +105,10 @@ class SkOptOptimizer(Optimizer):
         if self.best_params_ is None:
             raise RuntimeError("no evaluation yet")
         return self.best_params_.copy()
+
+    def get_best_fitness(self) -> float:
+        """The best feedback so far, as reported: the highest reward, or with
+        ``maximize=False`` the lowest cost."""
+        if self.best_params_ is None:
+            raise RuntimeError("no evaluation yet")
+        return self.best_reward_ if self.maximize else -self.best_reward_

@@ -10,12 +10,19 @@ from ..errors import BoleroError
 from .base import BlackBoxBehavior
 from .validation import check_random_state, check_vector
 
-__all__ = ["ConstantBehavior", "DummyBehavior", "RandomBehavior"]
+__all__ = ["ConstantBehavior", "DummyBehavior", "RandomBehavior", "ParamsNotSetError"]
+
+
+class ParamsNotSetError(BoleroError):
+    """A :class:`DummyBehavior` without initial parameters was asked for them before
+    :meth:`~DummyBehavior.set_params`."""
 
 
 def _reject_meta_parameters(owner: str, keys: Sequence[str]) -> None:
+    # NotImplementedError as in BOLeRo: these behaviours have no meta-parameters at all
     if len(keys) > 0:
-        raise BoleroError(f"{owner} accepts no meta-parameters, got {list(keys)}")
+        raise NotImplementedError(
+            f"{owner} does not accept any meta parameters, got {list(keys)}")
 
 
 def _vector_or_zeros(values, name: str, n: int) -> np.ndarray:
@@ -44,7 +51,8 @@ class _NoParamsMixin:
 
     def set_params(self, params: np.ndarray) -> None:
         if len(params) > 0:
-            raise BoleroError(f"{type(self).__name__} has no parameters, got {len(params)}")
+            raise BoleroError(f"{type(self).__name__} has no parameters: Length of parameter "
+                              f"vector must be 0, got {len(params)}")
 
     def reset(self) -> None:
         """Nothing to reset."""
@@ -84,13 +92,15 @@ class DummyBehavior(BlackBoxBehavior):
 
     Parameters
     ----------
-    initial_params : array-like, shape (n_outputs,), optional (default: zeros)
-        Parameters before the first :meth:`set_params`.
+    initial_params : array-like, shape (n_outputs,), optional
+        Parameters before the first :meth:`set_params`. Without them,
+        :meth:`get_params` and :meth:`get_outputs` raise
+        :class:`ParamsNotSetError` until :meth:`set_params` is called.
 
     Attributes
     ----------
-    params_ : array, shape (n_outputs,)
-        Current parameters (= outputs).
+    params_ : array, shape (n_outputs,), or None
+        Current parameters (= outputs); ``None`` until they are set.
     """
 
     def __init__(self, initial_params: Sequence[float] | np.ndarray | None = None) -> None:
@@ -98,7 +108,8 @@ class DummyBehavior(BlackBoxBehavior):
 
     def init(self, n_inputs: int, n_outputs: int) -> None:
         self.n_outputs_ = int(n_outputs)
-        self.params_ = _vector_or_zeros(self.initial_params, "initial_params", self.n_outputs_)
+        self.params_ = (None if self.initial_params is None
+                        else check_vector(self.initial_params, "initial_params", self.n_outputs_))
 
     def set_meta_parameters(self, keys: Sequence[str], meta_parameters: Sequence) -> None:
         _reject_meta_parameters("DummyBehavior", keys)
@@ -106,17 +117,23 @@ class DummyBehavior(BlackBoxBehavior):
     def get_n_params(self) -> int:
         return self.n_outputs_
 
+    def _params(self) -> np.ndarray:
+        if self.params_ is None:
+            raise ParamsNotSetError("DummyBehavior: parameters have not been set; pass "
+                                    "initial_params or call set_params first")
+        return self.params_
+
     def get_params(self) -> np.ndarray:
-        return self.params_.copy()
+        return self._params().copy()
 
     def set_params(self, params: np.ndarray) -> None:
-        self.params_[:] = check_vector(params, "params", self.n_outputs_)
+        self.params_ = check_vector(params, "params", self.n_outputs_)
 
     def set_inputs(self, inputs: np.ndarray) -> None:
         """Inputs are ignored."""
 
     def get_outputs(self, outputs: np.ndarray) -> None:
-        outputs[:] = self.params_
+        outputs[:] = self._params()
 
     def step(self) -> None:
         """Nothing to compute."""

@@ -1,8 +1,10 @@
 """Context features for contextual upper-level policies.
 
 A context transformation maps a context ``s``, shape (n_context_dims,), to a
-feature vector ``phi(s)``. Polynomial features are ordered by decreasing degree
-and always end with the constant 1 (the bias), which
+feature vector ``phi(s)``. Polynomial features are ordered by decreasing degree,
+within a degree by decreasing power of the last context dimension, then of the one
+before it (BOLeRo's order, so that policy weights carry over: ``affine([s1, s2])``
+is ``[s2, s1, 1]``), and always end with the constant 1 (the bias), which
 :class:`~bolero_core.representation.ul_policies.LinearGaussianPolicy` expects in
 the last position.
 """
@@ -51,20 +53,24 @@ def polynomial(context: np.ndarray, n_degrees: int = 2) -> np.ndarray:
     Returns
     -------
     features : array, shape (binom(n_context_dims + n_degrees, n_degrees),)
-        Monomials of degree ``n_degrees`` first, then lower degrees; the last
-        feature is the constant 1.
+        Monomials of degree ``n_degrees`` first, then lower degrees (see the
+        module docstring for the order within a degree); the last feature is the
+        constant 1.
     """
     s = np.asarray(context, dtype=float).ravel()
-    features = []
-    for degree in range(n_degrees, 0, -1):
-        for indices in itertools.combinations_with_replacement(range(len(s)), degree):
-            features.append(np.prod(s[list(indices)]))
-    features.append(1.0)
-    return np.array(features)
+    return np.array([np.prod(s ** np.array(powers)) for powers in _monomials(len(s), n_degrees)])
+
+
+def _monomials(n_dims: int, n_degrees: int) -> list[tuple[int, ...]]:
+    """Exponent tuples of every monomial up to ``n_degrees``, in the feature order."""
+    powers = [p for p in itertools.product(range(n_degrees + 1), repeat=n_dims)
+              if sum(p) <= n_degrees]
+    # highest degree first; ties: higher power of the last dimension, then the one before
+    return sorted(powers, key=lambda p: (-sum(p), *(-e for e in reversed(p))))
 
 
 def affine(context: np.ndarray) -> np.ndarray:
-    """``[s_1, ..., s_n, 1]``."""
+    """``[s_n, ..., s_1, 1]``."""
     return polynomial(context, 1)
 
 

@@ -48,7 +48,8 @@ class HierarchicalBehaviorTemplate(BehaviorTemplate):
     ) -> None:
         if not isinstance(behavior, BlackBoxBehavior):
             raise BoleroError(
-                f"{behavior!r} (type {type(behavior).__name__}) must be a BlackBoxBehavior"
+                f"the behaviour must be of type 'BlackBoxBehavior', got {behavior!r} "
+                f"(type {type(behavior).__name__})"
             )
         self.upper_level_policy = upper_level_policy
         self.behavior = behavior

@@ -43,7 +43,7 @@ class Scaling:
             self.scaling_ = self.covariance * factor
         else:
             raise BoleroError(
-                f"covariance must have 1 or 2 dimensions, got shape {self.covariance.shape}"
+                f"covariance must have either 1 or 2 dimensions, got shape {self.covariance.shape}"
             )
         self.inv_scaling_ = None
         if compute_inverse:

@@ -17,14 +17,18 @@ from ..errors import BoleroError, close_matches
 __all__ = ["check_random_state", "check_vector", "check_meta_parameter_keys"]
 
 
-def check_random_state(random_state: int | np.random.Generator | None) -> np.random.Generator:
+def check_random_state(
+    random_state: int | np.random.Generator | np.random.RandomState | None,
+) -> np.random.Generator:
     """Turn a seed into a :class:`numpy.random.Generator`.
 
     Parameters
     ----------
-    random_state : int, Generator or None
-        A seed, a generator (returned as is, so callers share its stream) or
-        ``None`` for fresh entropy from the operating system.
+    random_state : int, Generator, RandomState or None
+        A seed, a generator (returned as is, so callers share its stream), a
+        legacy :class:`numpy.random.RandomState` (BOLeRo's kind: wrapped in a
+        Generator on the same bit generator, so drawing from either advances
+        both) or ``None`` for fresh entropy from the operating system.
 
     Returns
     -------
@@ -33,12 +37,16 @@ def check_random_state(random_state: int | np.random.Generator | None) -> np.ran
     """
     if isinstance(random_state, np.random.Generator):
         return random_state
+    if isinstance(random_state, np.random.RandomState):
+        # a RandomState exposes its bit generator only under this name
+        return np.random.Generator(random_state._bit_generator)
     if random_state is None or isinstance(
         random_state, numbers.Integral | np.integer | np.random.SeedSequence
     ):
         return np.random.default_rng(random_state)
     raise BoleroError(
-        f"random_state must be an int, a numpy.random.Generator or None, got {random_state!r}"
+        "random_state must be an int, a numpy.random.Generator, a numpy.random.RandomState "
+        f"or None, got {random_state!r}"
     )
 
 

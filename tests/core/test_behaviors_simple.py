@@ -59,9 +59,14 @@ def test_dummy_behavior_outputs_its_parameters():
     assert_array_equal(beh.get_params(), [7.5, 0.7])
     beh.set_params(np.array([9.0, 0.3]))
     assert_array_equal(step(beh, [], 2), [9.0, 0.3])
-    default = DummyBehavior()
-    default.init(0, 3)
-    assert_array_equal(default.get_params(), np.zeros(3))
+    unset = DummyBehavior()
+    unset.init(0, 3)
+    with pytest.raises(ValueError, match="parameters have not been set"):
+        unset.get_params()  # as in BOLeRo: no made-up zeros
+    with pytest.raises(ValueError, match="parameters have not been set"):
+        unset.get_outputs(np.empty(3))
+    unset.set_params(np.array([1.0, 2.0, 3.0]))
+    assert_array_equal(step(unset, [], 3), [1.0, 2.0, 3.0])
 
 
 def test_random_behavior_is_seeded():

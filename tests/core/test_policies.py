@@ -18,6 +18,7 @@ from bolero_core.representation import (
 )
 from bolero_core.representation.context_transformations import (
     CONTEXT_TRANSFORMATIONS,
+    affine,
     get_context_transformation,
     polynomial,
 )
@@ -34,7 +35,11 @@ def test_context_feature_counts_end_with_bias(name, n_features):
 
 
 def test_polynomial_features_are_the_monomials():
-    assert_array_equal(polynomial(np.array([2.0, 3.0]), 2), [4.0, 6.0, 9.0, 2.0, 3.0, 1.0])
+    # BOLeRo's order: by degree, then by the power of the last context dimension first
+    assert_array_equal(polynomial(np.array([2.0, 3.0]), 2), [9.0, 6.0, 4.0, 3.0, 2.0, 1.0])
+    assert_array_equal(affine(np.array([1.0, 2.0])), [2.0, 1.0, 1.0])
+    assert_array_equal(polynomial(np.array([2.0, 3.0, 5.0]), 1), [5.0, 3.0, 2.0, 1.0])
+    assert len(polynomial(np.array([2.0, 3.0]), 3)) == 10
     with pytest.raises(BoleroError, match="did you mean 'affine'"):
         get_context_transformation("afine")
 

@@ -43,6 +43,7 @@ ARGUMENTS = {
     "cartesian_dmp_behavior": lambda: {"n_features": 5},
     "dmp_sequence": lambda: {"n_dmps": 2, "execution_times": [0.2, 0.3], "n_features": 5},
     "promp_behavior": lambda: {"n_features": 5},
+    "dummy_behavior": lambda: {"initial_params": [0.5, -0.5]},  # none until they are given
     "sabre_behavior_search": lambda: {"population_size": 3},  # compiling graphs is slow
 }
 # name -> (n_inputs, n_outputs) for behaviours with fixed sizes

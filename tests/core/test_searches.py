@@ -142,7 +142,7 @@ def test_components_from_mappings_start_at_behaviour_parameters():
     np.testing.assert_allclose(params, [1.0, 2.0, 3.0], atol=1e-6)
     with pytest.raises(BoleroError, match="'type' key"):
         BlackBoxSearch({"variance": 1.0}, ListOptimizer([[0.0]])).init(0, 1)
-    with pytest.raises(BoleroError, match="must be a Optimizer"):
+    with pytest.raises(TypeError, match="expects instance of Optimizer"):
         BlackBoxSearch(DummyBehavior(), object()).init(0, 1)
 
 
@@ -204,7 +204,7 @@ def test_contextual_black_box_search_template():
     just.init(0, 2, 2)
     just.set_context(np.array([3.0, 1.0]))
     assert_array_equal(just.get_next_behavior().get_params(), [3.0, 1.0])
-    with pytest.raises(BoleroError, match="ContextualOptimizer"):
+    with pytest.raises(TypeError, match="expects instance of ContextualOptimizer"):
         ContextualBlackBoxSearch(DummyBehavior(), ListOptimizer([[0.0]])).init(0, 1, 1)
 
 
