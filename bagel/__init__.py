@@ -4,14 +4,14 @@ Load a graph file, step it, tune its parameters::
 
     import bagel
     graph = bagel.load_graph("controller.yml")
-    ev = graph.compile()                      # or compile(batch=256) for a population
+    ev = graph.compile()                      # a GraphEvaluator; compile(batch=256) for a population
     y = ev.step({"x": 1.0})                   # outputs in graph.output_names order
 
 Semantics are those of DFKI's c_bagel (DESIGN.md section 3); see ``docs/graph-format.md``.
 """
 
 from .errors import BagelError, BagelWarning
-from .evaluator import Evaluator
+from .evaluator import Evaluator, GraphEvaluator
 from .externs import ExternNode, register_extern, registered_externs, unregister_extern
 from .io import load_graph, save_graph
 from .model import Edge, Graph, InputPort, Node, OutputPort, ParameterSpec
@@ -26,6 +26,7 @@ __all__ = [
     "BagelWarning",
     "Edge",
     "Evaluator",
+    "GraphEvaluator",
     "ExternNode",
     "Graph",
     "InputPort",

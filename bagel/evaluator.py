@@ -1,4 +1,4 @@
-"""The public evaluator: steps one graph instance or a batch of instances.
+"""The graph evaluator (:class:`GraphEvaluator`): steps one graph instance or a batch of instances.
 
 Back-ends (all compute the same numbers; tests hold them to 1e-12):
 
@@ -7,15 +7,19 @@ Back-ends (all compute the same numbers; tests hold them to 1e-12):
 ``"compiled"``
     Generated straight-line code: plain Python floats and :mod:`math` for one instance
     (:mod:`bagel.codegen_scalar`), one preallocated numpy operation per step of a node for a
-    batch (:mod:`bagel.codegen_batch`). :meth:`Evaluator.run` computes all steps of a known
+    batch (:mod:`bagel.codegen_batch`). :meth:`GraphEvaluator.run` computes all steps of a known
     input sequence at once (:mod:`bagel.codegen_sequence`), with exactly the numbers of the
     single-instance code, for every instance of a batch. Code is shared between evaluators
     of graphs with the same structure (:mod:`bagel.compile_cache`).
 
 Parameters of the graph (see :class:`bagel.ParameterView`) can be replaced after compiling
-with :meth:`Evaluator.set_parameters`; a batched evaluator accepts one vector per instance, so
+with :meth:`GraphEvaluator.set_parameters`; a batched evaluator accepts one vector per instance, so
 a population of graphs with the same structure and different parameters runs as one batch
-(:meth:`Evaluator.stack` builds one from the graphs themselves).
+(:meth:`GraphEvaluator.stack` builds one from the graphs themselves).
+
+``Evaluator`` is the former name of :class:`GraphEvaluator`, kept as an alias so that
+existing code keeps working; the batch-of-candidates interface of the evolution is
+``bolero_core.evaluation.Evaluator``, a different thing.
 """
 
 from __future__ import annotations
@@ -29,14 +33,14 @@ from .model import Graph
 from .parameters import ParameterView, iter_slots
 from .structure import parameter_table, structure_key
 
-__all__ = ["Evaluator", "BACKENDS"]
+__all__ = ["GraphEvaluator", "Evaluator", "BACKENDS"]
 
 
 
 BACKENDS = ("interpreter", "compiled")
 
 
-class Evaluator:
+class GraphEvaluator:
     """Steps a graph: one instance, or ``batch`` instances at once.
 
     Parameters
@@ -121,8 +125,8 @@ class Evaluator:
         return BatchProgram(shared.plan, self.batch, self._table, shared.batch, sequence)
 
     @classmethod
-    def stack(cls, items: Sequence[Graph | Evaluator], backend: str = "compiled",
-              keys: Sequence | None = None) -> Evaluator:
+    def stack(cls, items: Sequence[Graph | GraphEvaluator], backend: str = "compiled",
+              keys: Sequence | None = None) -> GraphEvaluator:
         """One batched evaluator for graphs of the same structure, each with its own numbers.
 
         Instance ``i`` computes what ``items[i]`` computes alone: a graph's own weights,
@@ -131,7 +135,7 @@ class Evaluator:
 
         Parameters
         ----------
-        items : sequence of Graph or Evaluator
+        items : sequence of Graph or GraphEvaluator
             At least one; all with the same :func:`bagel.structure.structure_key` and no
             extern nodes.
         backend : {"compiled", "interpreter"}
@@ -140,7 +144,7 @@ class Evaluator:
 
         Returns
         -------
-        Evaluator
+        GraphEvaluator
             With ``batch = len(items)``, reset; its parameter vector is every parameter.
 
         Raises
@@ -148,7 +152,7 @@ class Evaluator:
         BagelError
             For an empty sequence, extern nodes, or structures that differ.
         """
-        graphs = [it.graph if isinstance(it, Evaluator) else it for it in items]
+        graphs = [it.graph if isinstance(it, GraphEvaluator) else it for it in items]
         if not graphs:
             raise BagelError("stack needs at least one graph")
         keys = [structure_key(g) for g in graphs] if keys is None else list(keys)
@@ -159,7 +163,7 @@ class Evaluator:
                 raise BagelError(f"stack: graph {i} does not have the structure of graph 0")
         ev = cls.__new__(cls)
         ev._setup(graphs[0], len(graphs), backend, None, keys[0])
-        rows = np.stack([it.all_parameters() if isinstance(it, Evaluator) else parameter_table(it)
+        rows = np.stack([it.all_parameters() if isinstance(it, GraphEvaluator) else parameter_table(it)
                          for it in items])
         ev._table = _columns(rows)
         ev._engine.set_table(ev._table)
@@ -202,7 +206,7 @@ class Evaluator:
         return len(self.parameter_names)
 
     def __repr__(self) -> str:
-        return (f"Evaluator(backend={self.backend!r}, batch={self.batch}, "
+        return (f"GraphEvaluator(backend={self.backend!r}, batch={self.batch}, "
                 f"inputs={self.input_names}, outputs={self.output_names})")
 
     # ------------------------------------------------------------------ stepping
@@ -392,3 +396,7 @@ class _ArrayAdapter:
 def slot_count(graph: Graph) -> int:
     """Number of parameters of ``graph`` (length of the full parameter view)."""
     return sum(1 for _ in iter_slots(graph))
+
+
+#: Former name of :class:`GraphEvaluator` (kept for existing code).
+Evaluator = GraphEvaluator

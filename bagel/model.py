@@ -27,7 +27,7 @@ from .errors import BagelError, did_you_mean
 from .nodetypes import NODE_TYPES
 
 if TYPE_CHECKING:
-    from .evaluator import Evaluator
+    from .evaluator import GraphEvaluator
     from .parameters import ParameterView
 
 __all__ = [
@@ -502,11 +502,11 @@ class Graph:
         validate(self)
 
     def compile(self, batch: int | None = None, backend: str = "compiled",
-                parameters: ParameterView | None = None) -> Evaluator:
-        """Build an evaluator (see :class:`bagel.Evaluator`)."""
-        from .evaluator import Evaluator
+                parameters: ParameterView | None = None) -> GraphEvaluator:
+        """Build an evaluator (see :class:`bagel.GraphEvaluator`)."""
+        from .evaluator import GraphEvaluator
 
-        return Evaluator(self, batch=batch, backend=backend, parameters=parameters)
+        return GraphEvaluator(self, batch=batch, backend=backend, parameters=parameters)
 
     def to_yaml_string(self) -> str:
         """The graph as YAML text (every key explicit, stable order)."""

@@ -72,7 +72,7 @@ def function_nodes(graph: bagel.Graph) -> int:
                      if n.type == "SUBGRAPH" and n.subgraph is not None)
 
 
-def time_steps(evaluator: bagel.Evaluator, inputs: np.ndarray, repeat: int) -> tuple[float, np.ndarray]:
+def time_steps(evaluator: bagel.GraphEvaluator, inputs: np.ndarray, repeat: int) -> tuple[float, np.ndarray]:
     """Best wall time of stepping through ``inputs`` (one row per step) from reset.
 
     Returns
@@ -96,7 +96,7 @@ def time_steps(evaluator: bagel.Evaluator, inputs: np.ndarray, repeat: int) -> t
     return best, np.asarray(last)
 
 
-def time_run(evaluator: bagel.Evaluator, inputs: np.ndarray, repeat: int) -> tuple[float, np.ndarray]:
+def time_run(evaluator: bagel.GraphEvaluator, inputs: np.ndarray, repeat: int) -> tuple[float, np.ndarray]:
     """Best wall time of one ``evaluator.run(inputs)`` from reset, and its last outputs."""
     evaluator.run(inputs[: max(1, len(inputs) // 10)])  # warm-up (compiles the run code)
     best = float("inf")

@@ -4,7 +4,9 @@ A configuration has the sections ``Environment``, ``BehaviorSearch`` and
 ``Controller`` (BOLeRo's loaders also know top-level ``Optimizer`` and
 ``Behavior``). A mapping with a ``type:`` key is a component: ``type`` is a
 registered name (entry-point group ``bolero.components``, e.g.
-``cmaes_optimizer``) or a dotted ``package.module.Class``; the other keys are
+``cmaes_optimizer``) or a dotted ``package.module.Class`` of an allowed package
+that implements the section's interface, checked before anything is imported or
+called (:mod:`bolero_core.registry`); the other keys are
 constructor arguments, passed unchanged (CamelCase keys such as
 ``MaxTime`` reach components that accept them). Nested components are built
 first. Keys are checked against the constructor's signature before it is
@@ -28,6 +30,7 @@ from typing import Any
 
 import yaml
 
+from .behavior_search.base import BehaviorSearch, ContextualBehaviorSearch
 from .controller import (
     CONTEXTUAL_OPTIONS,
     CONTROLLER_ALIASES,
@@ -35,11 +38,15 @@ from .controller import (
     ContextualController,
     Controller,
 )
+from .environment.base import Environment
 from .errors import BoleroError, ConfigError, RegistryError, close_matches
-from .registry import lookup
+from .optimizer.base import ContextualOptimizer, Optimizer
+from .registry import COMPONENT_INTERFACES, lookup
+from .representation.base import Behavior, BehaviorTemplate
 
 __all__ = [
     "SECTIONS",
+    "SECTION_INTERFACES",
     "LoadedConfig",
     "load",
     "from_yaml",
@@ -50,6 +57,15 @@ __all__ = [
 
 #: Top-level sections a configuration may have.
 SECTIONS = ("Environment", "BehaviorSearch", "Controller", "Optimizer", "Behavior")
+
+#: The interfaces a component of each section implements (checked before it is built;
+#: a component nested in another may implement any of ``registry.COMPONENT_INTERFACES``).
+SECTION_INTERFACES: dict[str, tuple[type, ...]] = {
+    "Environment": (Environment,),
+    "BehaviorSearch": (BehaviorSearch, ContextualBehaviorSearch),
+    "Optimizer": (Optimizer, ContextualOptimizer),
+    "Behavior": (Behavior, BehaviorTemplate),
+}
 
 
 @dataclass
@@ -206,8 +222,9 @@ def _build_component(spec: Mapping, path: tuple, loaded: LoadedConfig) -> Any:
     if not isinstance(type_name, str) or not type_name:
         raise ConfigError(f"{loaded.where(path + ('type',))}'type' must be a component name, "
                           f"got {type_name!r}")
+    interfaces = SECTION_INTERFACES.get(path[0]) if len(path) == 1 else COMPONENT_INTERFACES
     try:
-        factory = lookup(type_name)
+        factory = lookup(type_name, interfaces)
     except RegistryError as exc:
         raise ConfigError(f"{loaded.where(path + ('type',))}{exc}") from exc
     kwargs = {k: _build(v, path + (k,), loaded) for k, v in spec.items() if k != "type"}
@@ -247,17 +264,12 @@ def build_controller(config: str | Path | Mapping | LoadedConfig, **options: Any
     A :class:`ContextualController` is chosen when the behaviour search is a
     contextual one. ``options`` override the ``Controller`` section.
     """
-    from .behavior_search.base import ContextualBehaviorSearch
-
     if isinstance(config, str | Path):
         config = load(config)
     loaded = config if isinstance(config, LoadedConfig) else LoadedConfig(dict(config))
     objects = from_dict(loaded)
     if "Environment" not in objects:
         raise ConfigError(f"{loaded.location(())}section 'Environment' is missing")
-    from .behavior_search.base import BehaviorSearch
-    from .environment.base import Environment
-
     search = objects.get("BehaviorSearch")
     for section, value, kinds in (("Environment", objects["Environment"], (Environment,)),
                                   ("BehaviorSearch", search,

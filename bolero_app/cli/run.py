@@ -34,6 +34,9 @@ def run_cmd(
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress display."),
     workers: int = typer.Option(None, "--workers", "-j",
                                 help="Worker processes for batch evaluation (default: in process)."),
+    allow_import: list[str] = typer.Option(
+        None, "--allow-import", metavar="PACKAGE",
+        help="Let type: paths import classes of this package (repeatable; trusted code only)."),
 ) -> None:
     """Run the learning configured in CONFIG and store its results."""
     from functools import partial
@@ -42,6 +45,10 @@ def run_cmd(
 
     from bolero_core.config import build_controller, load, resolved_config
     from bolero_core.controller import ContextualController
+    from bolero_core.registry import allow_package
+
+    for package in allow_import or ():
+        allow_package(package)
 
     from ..evolution.metadata import collect_metadata
 

@@ -33,7 +33,7 @@ def _quiet():
         yield
 
 
-def _steps(ev: bagel.Evaluator, xs: np.ndarray) -> np.ndarray:
+def _steps(ev: bagel.GraphEvaluator, xs: np.ndarray) -> np.ndarray:
     return np.array([ev.step(x) for x in xs])
 
 
@@ -72,13 +72,13 @@ def test_stacked_batch_run_gives_each_instance_its_own_numbers(seed):
     graphs = [graph] + [_perturbed(graph, rng) for _ in range(3)]
     n_in = len(graph.input_names)
     xs = random_inputs(rng, 8, (len(graphs), n_in))
-    batch = bagel.Evaluator.stack(graphs)
+    batch = bagel.GraphEvaluator.stack(graphs)
     assert batch.batch == len(graphs)
     out = batch.run(xs)
     for i, g in enumerate(graphs):
         _same(out[:, i], _steps(g.compile(), xs[:, i]))
     # batch companions and batch size do not matter
-    _same(bagel.Evaluator.stack(graphs[2:3]).run(xs[:, 2:3])[:, 0], out[:, 2])
+    _same(bagel.GraphEvaluator.stack(graphs[2:3]).run(xs[:, 2:3])[:, 0], out[:, 2])
 
 
 def test_cpg_run_matches_steps_and_populations():
@@ -198,16 +198,16 @@ def test_the_shared_table_is_bounded():
 def test_stack_errors_and_evaluator_items():
     graph = bagel.load_graph(CPG)
     with pytest.raises(bagel.BagelError, match="at least one"):
-        bagel.Evaluator.stack([])
+        bagel.GraphEvaluator.stack([])
     other = graph.copy()
     other.nodes[0].inputs[0].merge = "MAX"
     with pytest.raises(bagel.BagelError, match="structure of graph 0"):
-        bagel.Evaluator.stack([graph, other])
+        bagel.GraphEvaluator.stack([graph, other])
     tuned = graph.compile()
     values = tuned.all_parameters()
     values[tuned.parameter_names.index("phase.frequency.bias")] = 0.7
     tuned.set_parameters(values)
-    pop = bagel.Evaluator.stack([graph, tuned])
+    pop = bagel.GraphEvaluator.stack([graph, tuned])
     _same(pop.all_parameters()[1], values)
     tuned.reset()
     _same(pop.run(np.zeros((40, 0)))[:, 1], tuned.run(np.zeros((40, 0))))
@@ -230,3 +230,8 @@ def test_run_checks_shapes():
     with pytest.raises(bagel.BagelError, match="expected inputs of shape"):
         g.compile(batch=2).run(np.zeros((3, 3, 1)))
     _same(g.compile(batch=2).run(np.ones((3, 1)))[:, 1], g.compile().run(np.ones((3, 1))))
+
+
+def test_evaluator_is_the_former_name_of_graph_evaluator():
+    assert bagel.Evaluator is bagel.GraphEvaluator
+    assert isinstance(bagel.Graph().compile(), bagel.GraphEvaluator)

@@ -123,7 +123,10 @@ def test_config_dir_is_given_to_components_that_ask(tmp_path):
     ("Enviroment:\n  type: objective_function\n",
      r"learning\.yml:1: unknown section 'Enviroment' \(did you mean 'Environment'"),
     ("Environment:\n  type: no_such_module_xyz.Thing\n",
-     r"learning\.yml:2: Environment: cannot import module 'no_such_module_xyz'"),
+     r"learning\.yml:2: Environment: 'no_such_module_xyz.Thing' is not a registered component "
+     "type, and a config may import only from the packages bolero, bolero_core"),
+    ("Environment:\n  type: bolero_core.no_such_module_xyz.Thing\n",
+     r"learning\.yml:2: Environment: cannot import module 'bolero_core.no_such_module_xyz'"),
     ("Environment:\n  type: set_context\n",
      r"learning\.yml:2: Environment: 'set_context' needs 'contextual_environment', 'context'"),
     ("Environment:\n  type: objective_function\n  n_params: [1, 2\n",
@@ -141,8 +144,8 @@ def test_error_messages_name_file_line_section_and_key(tmp_path, text, message):
 def test_constructor_errors_are_config_errors(tmp_path):
     path = write(tmp_path, "Environment:\n  type: objective_function\n  name: Rosenbrock\n"
                            "BehaviorSearch:\n  type: cmaes_optimizer\n")
-    with pytest.raises(ConfigError, match="learning.yml:5: BehaviorSearch: got a CMAESOptimizer, "
-                                          "not a BehaviorSearch"):
+    with pytest.raises(ConfigError, match=r"learning.yml:5: BehaviorSearch: 'cmaes_optimizer' "
+                                          r"\(CMAESOptimizer\) is an Optimizer, not a BehaviorSearch"):
         build_controller(path)
     bad = write(tmp_path, "Environment:\n  type: objective_function\n  n_params: 0\n", "bad.yml")
     with pytest.raises(ConfigError, match=r"bad.yml:2: Environment: cannot initialise ObjectiveFunction: .*must be > 0"):
