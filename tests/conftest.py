@@ -28,3 +28,29 @@ def root() -> Path:
 def data_dir() -> Path:
     """Folder of the test data files."""
     return DATA
+
+
+#: Set by .ci/run, which installs the system tools: a missing one then fails, not skips.
+REQUIRE_TOOLS = os.environ.get("BOLERO_REQUIRE_SYSTEM_TOOLS", "") not in ("", "0")
+
+
+@pytest.fixture
+def system_tool():
+    """``system_tool(name, *alternatives)``: the path of a program on PATH.
+
+    A missing program skips the test (the Debian package to install is in .ci/run), or
+    fails it when ``BOLERO_REQUIRE_SYSTEM_TOOLS=1`` (as in CI).
+    """
+    import shutil
+
+    def find(name: str, *alternatives: str) -> str:
+        for candidate in (name, *alternatives):
+            path = shutil.which(candidate)
+            if path is not None:
+                return path
+        message = f"{name} is not installed (.ci/run installs it with apt-get)"
+        if REQUIRE_TOOLS:
+            pytest.fail(message)
+        pytest.skip(message)
+
+    return find

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import re
-import shutil
 import subprocess
 from pathlib import Path
 
@@ -62,12 +61,12 @@ def test_dot_escapes_record_labels():
     assert 'label="-1", style=dashed' in _edge_lines(text)[1]  # self-loop
 
 
-@pytest.mark.skipif(shutil.which("dot") is None, reason="Graphviz 'dot' is not installed")
 @pytest.mark.parametrize("source", ["odd", "two_legs.yml", "sine_oscillator.yml"])
-def test_graphviz_renders_the_dot_text(source):
+def test_graphviz_renders_the_dot_text(source, system_tool):
+    dot = system_tool("dot")  # Debian package graphviz
     graph = (bagel.Graph.from_yaml_string(ODD_NAMES) if source == "odd"
              else bagel.load_graph(EXAMPLES / source))
-    proc = subprocess.run(["dot", "-Tsvg"], input=to_dot(graph), capture_output=True, text=True,
+    proc = subprocess.run([dot, "-Tsvg"], input=to_dot(graph), capture_output=True, text=True,
                           timeout=60)
     assert proc.returncode == 0, proc.stderr
     assert "Warning" not in proc.stderr and "Error" not in proc.stderr
