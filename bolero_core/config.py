@@ -30,6 +30,8 @@ from typing import Any
 
 import yaml
 
+from bagel.errors import did_you_mean
+
 from .behavior_search.base import BehaviorSearch, ContextualBehaviorSearch
 from .controller import (
     CONTEXTUAL_OPTIONS,
@@ -39,9 +41,9 @@ from .controller import (
     Controller,
 )
 from .environment.base import Environment
-from .errors import BoleroError, ConfigError, RegistryError, close_matches
+from .errors import BoleroError, ConfigError, RegistryError
 from .optimizer.base import ContextualOptimizer, Optimizer
-from .registry import COMPONENT_INTERFACES, lookup
+from .registry import component_interfaces, lookup
 from .representation.base import Behavior, BehaviorTemplate
 
 __all__ = [
@@ -59,7 +61,7 @@ __all__ = [
 SECTIONS = ("Environment", "BehaviorSearch", "Controller", "Optimizer", "Behavior")
 
 #: The interfaces a component of each section implements (checked before it is built;
-#: a component nested in another may implement any of ``registry.COMPONENT_INTERFACES``).
+#: a component nested in another may implement any of ``registry.component_interfaces()``).
 SECTION_INTERFACES: dict[str, tuple[type, ...]] = {
     "Environment": (Environment,),
     "BehaviorSearch": (BehaviorSearch, ContextualBehaviorSearch),
@@ -179,7 +181,7 @@ def _build_sections(loaded: LoadedConfig) -> dict:
     for section, value in loaded.data.items():
         if section not in SECTIONS:
             raise ConfigError(f"{loaded.location((section,))}unknown section "
-                              f"{section!r}{close_matches(str(section), SECTIONS)}")
+                              f"{section!r}{did_you_mean(str(section), SECTIONS)}")
         if section == "Controller":
             out[section] = _check_controller_section(value, loaded)
         else:
@@ -200,7 +202,7 @@ def _check_controller_section(value: Any, loaded: LoadedConfig) -> dict:
         where = loaded.where(("Controller", key))
         if name not in known:
             candidates = list(known) + list(CONTROLLER_ALIASES)
-            raise ConfigError(f"{where}unknown key {key!r}{close_matches(str(key), candidates)}")
+            raise ConfigError(f"{where}unknown key {key!r}{did_you_mean(str(key), candidates)}")
         if name in seen:
             raise ConfigError(f"{where}{key!r} sets {name!r} a second time (also {seen[name]!r})")
         seen[name] = key
@@ -222,7 +224,7 @@ def _build_component(spec: Mapping, path: tuple, loaded: LoadedConfig) -> Any:
     if not isinstance(type_name, str) or not type_name:
         raise ConfigError(f"{loaded.where(path + ('type',))}'type' must be a component name, "
                           f"got {type_name!r}")
-    interfaces = SECTION_INTERFACES.get(path[0]) if len(path) == 1 else COMPONENT_INTERFACES
+    interfaces = SECTION_INTERFACES.get(path[0]) if len(path) == 1 else component_interfaces()
     try:
         factory = lookup(type_name, interfaces)
     except RegistryError as exc:
@@ -251,7 +253,7 @@ def _check_arguments(factory, type_name: str, kwargs: dict, path: tuple,
         for key in kwargs:
             if key not in named:
                 raise ConfigError(f"{loaded.where(path + (key,))}unknown key {key!r} for "
-                                  f"{type_name!r}{close_matches(str(key), named)}")
+                                  f"{type_name!r}{did_you_mean(str(key), named)}")
     missing = [n for n, p in named.items() if p.default is p.empty and n not in kwargs]
     if missing:
         raise ConfigError(f"{loaded.where(path + ('type',))}{type_name!r} needs "

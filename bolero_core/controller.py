@@ -22,9 +22,11 @@ from typing import Any
 
 import numpy as np
 
+from bagel.errors import did_you_mean
+
 from .behavior_search.base import BehaviorSearch, ContextualBehaviorSearch
 from .environment.base import ContextualEnvironment, Environment
-from .errors import ConfigError, close_matches
+from .errors import ConfigError
 from .evaluation import EvaluationResult, Evaluator, InProcessEvaluator
 from .optimizer.validation import check_feedback
 from .representation.base import Behavior
@@ -92,7 +94,7 @@ def canonical_options(options: Mapping[str, Any], contextual: bool = False,
         name = CONTROLLER_ALIASES.get(key, key)
         if name not in known:
             candidates = list(known) + [a for a, n in CONTROLLER_ALIASES.items() if n in known]
-            raise ConfigError(f"{where}: unknown key {key!r}{close_matches(key, candidates)}")
+            raise ConfigError(f"{where}: unknown key {key!r}{did_you_mean(key, candidates)}")
         if name in out:
             raise ConfigError(f"{where}: {key!r} sets {name!r} a second time")
         out[name] = value

@@ -1,11 +1,12 @@
-"""Exception hierarchy of bolero_core (DESIGN.md section 11, habit 1)."""
+"""Exception hierarchy of bolero_core (DESIGN.md section 11, habit 1).
+
+Suggestions for a misspelt name come from the project's one helper,
+:func:`bagel.errors.did_you_mean`.
+"""
 
 from __future__ import annotations
 
-import difflib
-from collections.abc import Iterable
-
-__all__ = ["BoleroError", "ConfigError", "RegistryError", "close_matches"]
+__all__ = ["BoleroError", "ConfigError", "RegistryError"]
 
 
 class BoleroError(ValueError):
@@ -21,11 +22,3 @@ class ConfigError(BoleroError):
 
 class RegistryError(BoleroError):
     """A component name is unknown or registered twice."""
-
-
-def close_matches(word: str, candidates: Iterable[str]) -> str:
-    """Return a " (did you mean ...?)" hint for a misspelt name, or an empty string."""
-    matches = difflib.get_close_matches(word, list(candidates), n=3, cutoff=0.6)
-    if not matches:
-        return ""
-    return " (did you mean " + ", ".join(repr(m) for m in matches) + "?)"

@@ -34,11 +34,7 @@ from typing import Any
 
 from bagel.errors import did_you_mean
 
-from .behavior_search.base import BehaviorSearch, ContextualBehaviorSearch
-from .environment.base import Environment
 from .errors import RegistryError
-from .optimizer.base import ContextualOptimizer, Optimizer
-from .representation.base import Behavior, BehaviorTemplate
 
 __all__ = [
     "register",
@@ -50,7 +46,7 @@ __all__ = [
     "allow_package",
     "ENTRY_POINT_GROUP",
     "FIRST_PARTY_PACKAGES",
-    "COMPONENT_INTERFACES",
+    "component_interfaces",
 ]
 
 ENTRY_POINT_GROUP = "bolero.components"
@@ -58,11 +54,18 @@ ENTRY_POINT_GROUP = "bolero.components"
 #: Packages whose modules a dotted ``type:`` path may always import.
 FIRST_PARTY_PACKAGES = ("bolero", "bolero_core")
 
-#: The interfaces a component implements; a dotted path must name a subclass of one.
-COMPONENT_INTERFACES: tuple[type, ...] = (
-    Environment, BehaviorSearch, ContextualBehaviorSearch, Optimizer, ContextualOptimizer,
-    Behavior, BehaviorTemplate,
-)
+
+def component_interfaces() -> tuple[type, ...]:
+    """The interfaces a component implements; a dotted path must name a subclass of one."""
+    # imported here, not at the top: the registry itself needs only the entry points, and
+    # the interfaces' packages load every optimizer and environment
+    from .behavior_search.base import BehaviorSearch, ContextualBehaviorSearch
+    from .environment.base import Environment
+    from .optimizer.base import ContextualOptimizer, Optimizer
+    from .representation.base import Behavior, BehaviorTemplate
+
+    return (Environment, BehaviorSearch, ContextualBehaviorSearch, Optimizer,
+            ContextualOptimizer, Behavior, BehaviorTemplate)
 
 # name -> object, or name -> "module:attr" string not yet imported
 _REGISTRY: dict[str, Any] = {}
@@ -146,7 +149,7 @@ def _check_class(obj: Any, name: str, interfaces: tuple[type, ...]) -> None:
     if not isinstance(obj, type):
         raise RegistryError(f"{name!r} is {_a(type(obj).__name__)}, not a component class")
     if not issubclass(obj, interfaces):
-        kind = next((c.__name__ for c in COMPONENT_INTERFACES if issubclass(obj, c)), None)
+        kind = next((c.__name__ for c in component_interfaces() if issubclass(obj, c)), None)
         if kind is None:
             raise RegistryError(f"{name!r} ({obj.__name__}) is not a component class: not a "
                                 f"subclass of {', '.join(c.__name__ for c in interfaces)}")
@@ -205,7 +208,7 @@ def lookup(name: str, interfaces: type | tuple[type, ...] | None = None) -> Call
         What the component must implement (a config section's interface). A registered
         class is checked against it; a registered factory function is trusted and its
         result is checked by the caller. A dotted path must name a subclass of it
-        (default: of any of :data:`COMPONENT_INTERFACES`).
+        (default: of any of :func:`component_interfaces`).
 
     Raises
     ------
@@ -224,7 +227,7 @@ def lookup(name: str, interfaces: type | tuple[type, ...] | None = None) -> Call
             _check_class(obj, name, interfaces)
         return obj
     if "." in name or ":" in name:
-        return _import_dotted(name, interfaces or COMPONENT_INTERFACES)
+        return _import_dotted(name, interfaces or component_interfaces())
     raise RegistryError(f"unknown component type {name!r}{did_you_mean(name, _REGISTRY)}")
 
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .binding import OpenLoop
+from .controllers import OpenLoop
 
 __all__ = ["sine_trot", "LEGS", "JOINTS"]
 

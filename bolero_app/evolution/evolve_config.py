@@ -27,7 +27,8 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
-from bolero_core.errors import ConfigError, close_matches
+from bagel.errors import did_you_mean
+from bolero_core.errors import ConfigError
 
 __all__ = ["EvolveConfig", "load_evolve_config", "default_evolve_config_path", "EVOLVE_KEYS",
            "SEARCH_TYPES", "ENVIRONMENT_TYPES"]
@@ -165,7 +166,7 @@ def _sabre_config(search: dict, loaded, base_dir: Path):
     if kind not in SEARCH_TYPES:
         raise ConfigError(f"{loaded.where(('BehaviorSearch', 'type'))}bolero evolve runs "
                           f"type {SEARCH_TYPES[0]!r}, got {kind!r}"
-                          f"{close_matches(str(kind), SEARCH_TYPES)}; use bolero run for others")
+                          f"{did_you_mean(str(kind), SEARCH_TYPES)}; use bolero run for others")
     config_file = search.pop("ConfigFile", None)
     search.pop("config_dir", None)
     if config_file is None:
@@ -204,7 +205,7 @@ def _env_config(env: dict, loaded, base_dir: Path):
     if kind not in ENVIRONMENT_TYPES:
         raise ConfigError(f"{loaded.where(('Environment', 'type'))}bolero evolve runs type "
                           f"{ENVIRONMENT_TYPES[0]!r}, got {kind!r}"
-                          f"{close_matches(str(kind), ENVIRONMENT_TYPES)}; use bolero run for others")
+                          f"{did_you_mean(str(kind), ENVIRONMENT_TYPES)}; use bolero run for others")
     env.pop("config_dir", None)
     source = str(loaded.source) if loaded.source else None
     lines = {k: loaded.lines.get(("Environment", k)) for k in env}
@@ -233,7 +234,7 @@ def load_evolve_config(path: str | Path | None = None) -> EvolveConfig:
     for section in loaded.data:
         if section not in _SECTIONS:
             raise ConfigError(f"{loaded.location((section,))}unknown section {section!r}"
-                              f"{close_matches(str(section), _SECTIONS)}")
+                              f"{did_you_mean(str(section), _SECTIONS)}")
     base_dir = path.resolve().parent
     sabre_cfg = _sabre_config(_section(loaded, "BehaviorSearch") or {"type": SEARCH_TYPES[0]},
                               loaded, base_dir)
@@ -247,7 +248,7 @@ def load_evolve_config(path: str | Path | None = None) -> EvolveConfig:
     for key in evolve:
         if key not in EVOLVE_KEYS:
             raise ConfigError(f"{loaded.where(('Evolve', key))}unknown key {key!r}"
-                              f"{close_matches(str(key), EVOLVE_KEYS)}")
+                              f"{did_you_mean(str(key), EVOLVE_KEYS)}")
     keep = evolve.get("KeepCheckpoints", EVOLVE_KEYS["KeepCheckpoints"])
     if isinstance(keep, bool) or not isinstance(keep, int) or keep < 1:
         raise ConfigError(f"{loaded.where(('Evolve', 'KeepCheckpoints'))}KeepCheckpoints: "

@@ -142,10 +142,10 @@ def resolve_graph(source: str | Path) -> Path:
     found = find_graph(path)
     if found is not None:
         return found
-    from bolero_core.errors import close_matches
+    from bagel.errors import did_you_mean
 
     raise RunError(f"{source}: no such graph file or results folder"
-                   f"{close_matches(path.name, shipped_graph_names())}")
+                   f"{did_you_mean(path.name, shipped_graph_names())}")
 
 
 def read_csv(path: Path) -> list[dict[str, str]]:

@@ -10,7 +10,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..errors import ConfigError, close_matches
+from bagel.errors import did_you_mean
+
+from ..errors import ConfigError
 from ..optimizer.validation import check_context, check_random_state
 from .base import ContextualEnvironment
 from .bbob import Rastrigin, Sphere
@@ -165,7 +167,7 @@ class ContextualObjectiveFunction(_OneStepEpisode, ContextualEnvironment):
             raise ValueError(f"Number of context dimensions ({self.n_context_dims}) must be > 0")
         if self.name not in CONTEXTUAL_FUNCTIONS:
             raise ConfigError(f"unknown contextual function {self.name!r}"
-                              f"{close_matches(self.name, CONTEXTUAL_FUNCTIONS)}")
+                              f"{did_you_mean(self.name, CONTEXTUAL_FUNCTIONS)}")
         self.rng_ = check_random_state(self.random_state)
         self.objective = CONTEXTUAL_FUNCTIONS[self.name](
             self.rng_, int(self.n_params), int(self.n_context_dims), **self.kwargs)

@@ -7,7 +7,9 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import BoleroError, close_matches
+from bagel.errors import did_you_mean
+
+from ..errors import BoleroError
 from .base import Environment
 
 __all__ = ["GymnasiumEnvironment"]
@@ -107,7 +109,7 @@ class GymnasiumEnvironment(Environment):
         if self.env_name not in gym.registry:
             raise BoleroError(
                 f"unknown Gymnasium environment {self.env_name!r}"
-                f"{close_matches(self.env_name, gym.registry.keys())}"
+                f"{did_you_mean(self.env_name, gym.registry.keys())}"
             )
         kwargs = dict(self.env_kwargs)
         if self.max_episode_steps is not None:

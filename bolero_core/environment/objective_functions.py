@@ -9,7 +9,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..errors import ConfigError, close_matches
+from bagel.errors import did_you_mean
+
+from ..errors import ConfigError
 from .base import Environment
 from .bbob import (  # noqa: F401  (re-exported, as in BOLeRo's module)
     FUNCTIONS,
@@ -74,7 +76,7 @@ class _OneStepEpisode:
 def make_function(name: str, n_dims: int, random_state=None) -> BBOBFunction:
     """Build the BBOB function called ``name`` (a key of :data:`FUNCTIONS`)."""
     if name not in FUNCTIONS:
-        raise ConfigError(f"unknown objective function {name!r}{close_matches(name, FUNCTIONS)}")
+        raise ConfigError(f"unknown objective function {name!r}{did_you_mean(name, FUNCTIONS)}")
     return FUNCTIONS[name](random_state, n_dims)
 
 

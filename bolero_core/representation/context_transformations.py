@@ -16,7 +16,9 @@ from collections.abc import Callable
 
 import numpy as np
 
-from ..errors import BoleroError, close_matches
+from bagel.errors import did_you_mean
+
+from ..errors import BoleroError
 
 __all__ = [
     "constant",
@@ -109,5 +111,5 @@ def get_context_transformation(
         return CONTEXT_TRANSFORMATIONS[transformation]
     raise BoleroError(
         f"unknown context transformation {transformation!r}, use one of "
-        f"{sorted(CONTEXT_TRANSFORMATIONS)}{close_matches(str(transformation), CONTEXT_TRANSFORMATIONS)}"
+        f"{sorted(CONTEXT_TRANSFORMATIONS)}{did_you_mean(str(transformation), CONTEXT_TRANSFORMATIONS)}"
     )

@@ -12,7 +12,9 @@ from collections.abc import Iterable
 
 import numpy as np
 
-from ..errors import BoleroError, close_matches
+from bagel.errors import did_you_mean
+
+from ..errors import BoleroError
 
 __all__ = ["check_random_state", "check_vector", "check_meta_parameter_keys"]
 
@@ -94,5 +96,5 @@ def check_meta_parameter_keys(keys: Iterable[str], permitted: Iterable[str], own
         if key not in permitted:
             raise BoleroError(
                 f"meta-parameter {key!r} is not allowed for {owner}, use one of "
-                f"{permitted}{close_matches(key, permitted)}"
+                f"{permitted}{did_you_mean(key, permitted)}"
             )
