@@ -35,6 +35,7 @@ from rich.console import Console
 from rich.table import Table
 
 import locomotion_env as le
+from locomotion_env.batching import control_sequence
 
 TARGET_RATIO = 0.9
 GRAPH = Path(__file__).resolve().parents[1] / "graphs" / "easy4_cpg.yml"
@@ -100,8 +101,8 @@ def main() -> None:
         task = le.LocomotionTask(cfg, nthread=nthread)
         closers.append(task.close)
         for name, controller in ctrls.items():
-            seq, _, _ = le.bind_controller(controller, robot).sequence(cfg.n_control_steps,
-                                                                       cfg.control_period)
+            seq, _, _ = control_sequence(le.bind_controller(controller, robot),
+                                         cfg.n_control_steps, cfg.control_period)
             run_same, pool = raw_physics(robot, seq, n, nthread)
             closers.append(pool.close)
             rows.append((workers, f"(a') raw physics, {name} controls", run_same, None))

@@ -10,11 +10,11 @@ Importing the package registers the Gymnasium environment ``bolero/Easy4-v0``.
 
 from __future__ import annotations
 
+from .binding import BoundController, OpenLoop, bind_controller
 from .config import EnvConfig, load_env_config
-from .controllers import BoundController, OpenLoop, bind_controller
 from .environment import LocomotionEnvironment
 from .errors import ControllerError, EnvConfigError, LocomotionError, RobotModelError
-from .evaluation import LocomotionTask, evaluate, run_episode
+from .evaluation import LocomotionTask, evaluate, simulate_episode
 from .fitness import (
     COLLISION_FITNESS,
     FAILURE_FITNESS,
@@ -36,7 +36,7 @@ __all__ = [
     "LocomotionEnvironment",
     "LocomotionTask",
     "evaluate",
-    "run_episode",
+    "simulate_episode",
     "EpisodeMetrics",
     "paper_fitness",
     "compute_metrics",
@@ -55,3 +55,12 @@ __all__ = [
     "RobotModelError",
     "ControllerError",
 ]
+
+
+def __getattr__(name: str):
+    # run_episode: the former name of simulate_episode (a deprecated alias)
+    if name == "run_episode":
+        from . import evaluation
+
+        return evaluation.__getattr__(name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

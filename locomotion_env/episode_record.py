@@ -128,8 +128,9 @@ def record_episode(controller: Any, config: EnvConfig | None = None, *,
     -------
     record : EpisodeRecord
     """
-    from .controllers import bind_controller, load_graph
-    from .evaluation import as_config, run_episode
+    from .batching import control_sequence
+    from .binding import bind_controller, load_graph
+    from .evaluation import as_config, simulate_episode
 
     cfg = as_config(config)
     if seconds is not None:
@@ -145,14 +146,14 @@ def record_episode(controller: Any, config: EnvConfig | None = None, *,
         controller = load_graph(controller)
     robot = load_robot(cfg)
     bound = bind_controller(controller, robot)
-    outcome = run_episode(bound, robot, seed, record_states=True)
+    outcome = simulate_episode(bound, robot, seed, record_states=True)
     n = len(outcome.signals)
     states = outcome.states
     joint_angles = states[:, 1 + robot.qpos_adr] if n else np.zeros((0, robot.n_act))
     targets = control_times = None
     if bound.open_loop:
         n_ctrl = cfg.n_control_steps
-        targets, valid, _ = bound.sequence(n_ctrl, cfg.control_period)
+        targets, valid, _ = control_sequence(bound, n_ctrl, cfg.control_period)
         targets = targets[:valid]
         control_times = np.arange(targets.shape[0]) * cfg.control_period
     return EpisodeRecord(robot=robot, signals=outcome.signals, times=np.arange(n) * robot.model.opt.timestep,

@@ -4,39 +4,41 @@ Open-loop controllers (graphs without sensor inputs, :class:`~locomotion_env.Ope
 are turned into control sequences and simulated with threaded ``mujoco.rollout``;
 closed-loop controllers are stepped. Both paths give the same fitness for the same
 controller, and so do batches: the graphs of a batch that share a structure have their
-control sequences computed together (:func:`~locomotion_env.controllers.graph_sources`),
-with exactly the numbers each gets alone. No exception escapes an evaluation once it has started: a diverging
-simulation, an invalid action or a controller that raises gives a failed result with
-:data:`~locomotion_env.fitness.FAILURE_FITNESS`. Errors in setting up (a bad
-configuration or robot file, a graph output that names no actuator) are raised.
+control sequences computed together (:func:`~locomotion_env.batching.control_sources`),
+with exactly the numbers each gets alone. No exception escapes an evaluation once it has
+started: a diverging simulation, an invalid action or a controller that raises gives a
+failed result with :data:`~locomotion_env.fitness.FAILURE_FITNESS`. Errors in setting up (a
+bad configuration or robot file, a graph output that names no actuator) are raised.
+
+:func:`simulate_episode` simulates one episode of a controller on a robot and returns its
+:class:`~locomotion_env.simulation.Outcome` (it was called ``run_episode``, a name that
+remains as a deprecated alias; ``bolero_core.controller.run_episode`` is BOLeRo's episode of
+a behaviour in an environment, a different thing).
 """
 
 from __future__ import annotations
 
 import math
+import warnings
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+import bagel
 from bolero_core.evaluation import EvaluationResult
+from bolero_core.parallel import worker_threads
 
+from .batching import control_source, control_sources, population_sources
+from .binding import BoundController, bind_controller, is_graph, load_graph
 from .config import EnvConfig, load_env_config
-from .controllers import (
-    BoundController,
-    bind_controller,
-    graph_sources,
-    is_graph,
-    load_graph,
-    population_sources,
-)
 from .errors import ControllerError, LocomotionError
 from .fitness import FAILURE_FITNESS, EpisodeMetrics
 from .robot import RobotModel, load_robot
 from .simulation import Outcome, RolloutRunner, StepSimulator
 
-__all__ = ["evaluate", "LocomotionTask", "as_config", "run_episode", "failed_metrics"]
+__all__ = ["evaluate", "LocomotionTask", "as_config", "simulate_episode", "failed_metrics"]
 
 
 def as_config(config: EnvConfig | Mapping[str, Any] | str | Path | None) -> EnvConfig:
@@ -93,13 +95,13 @@ def _step_episode(bound: BoundController, robot: RobotModel, seed: int | None,
     return sim.outcome()
 
 
-def run_episode(controller: Any, robot: RobotModel, seed: int | None = None, *,
-                path: str = "auto", record_states: bool = False) -> Outcome:
+def simulate_episode(controller: Any, robot: RobotModel, seed: int | None = None, *,
+                     path: str = "auto", record_states: bool = False) -> Outcome:
     """Simulate one episode of ``controller`` and return its :class:`Outcome`.
 
     Parameters
     ----------
-    controller : any accepted controller (see :mod:`locomotion_env.controllers`)
+    controller : any accepted controller (see :mod:`locomotion_env.binding`)
     robot : RobotModel
     seed : int, optional
         Seed of the start-pose noise (unused while ``StartPoseNoise`` is 0).
@@ -117,7 +119,7 @@ def run_episode(controller: Any, robot: RobotModel, seed: int | None = None, *,
         return _step_episode(bound, robot, seed, record_states)
     start = robot.start_state(seed)[None]
     cfg = robot.config
-    return _serial_runner(robot).run([bound.source(cfg.control_period, cfg.n_control_steps)],
+    return _serial_runner(robot).run([control_source(bound, cfg.control_period, cfg.n_control_steps)],
                                      start, record_states=record_states)[0]
 
 
@@ -128,7 +130,7 @@ def evaluate(behavior_or_graph: Any, config: EnvConfig | Mapping | str | Path | 
     Parameters
     ----------
     behavior_or_graph : graph, graph path, Behavior, OpenLoop or callable
-        The controller (see :mod:`locomotion_env.controllers`).
+        The controller (see :mod:`locomotion_env.binding`).
     config : EnvConfig, mapping, YAML path or None
         Environment configuration (defaults: the EASY4-like robot, 30 s).
     seed : int, optional
@@ -151,7 +153,7 @@ def evaluate(behavior_or_graph: Any, config: EnvConfig | Mapping | str | Path | 
     robot = load_robot(as_config(config))
     bound = bind_controller(behavior_or_graph, robot)
     try:
-        metrics = run_episode(bound, robot, seed, path=path).metrics(robot)
+        metrics = simulate_episode(bound, robot, seed, path=path).metrics(robot)
     except LocomotionError:
         raise
     except Exception as exc:  # noqa: BLE001 - no exception escapes an evaluation
@@ -159,16 +161,8 @@ def evaluate(behavior_or_graph: Any, config: EnvConfig | Mapping | str | Path | 
     return metrics.fitness, metrics
 
 
-def _is_bagel_graph(obj: Any) -> bool:
-    import bagel
-
-    return isinstance(obj, bagel.Graph)
-
-
 def _with_parameters(graph: Any, params: np.ndarray) -> list:
     """Copies of a BAGEL graph with the rows of ``params`` (every parameter, checked)."""
-    import bagel
-
     out = []
     for row in params:
         g = graph.copy()
@@ -229,8 +223,6 @@ class LocomotionTask:
 
     def _batch_runner(self) -> RolloutRunner:
         if self._runner is None:
-            from bolero_core.parallel import worker_threads
-
             # a pool worker already runs one process per core: one thread there
             nthread = worker_threads() if self.nthread is None else self.nthread
             self._runner = RolloutRunner(self.robot, nthread)
@@ -273,13 +265,13 @@ class LocomotionTask:
                 results[i] = _result(failed_metrics(f"{type(exc).__name__}: {exc}"))
         batch = []
         try:
-            sources = graph_sources([b for _, b, _ in open_loop], cfg.control_period,
-                                    cfg.n_control_steps)
+            sources = control_sources([b for _, b, _ in open_loop], cfg.control_period,
+                                      cfg.n_control_steps)
         except Exception:  # noqa: BLE001 - then one by one, so that a fault stays with its own
             sources = []
             for i, bound, _ in open_loop:
                 try:
-                    sources.append(bound.source(cfg.control_period, cfg.n_control_steps))
+                    sources.append(control_source(bound, cfg.control_period, cfg.n_control_steps))
                 except Exception as exc:  # noqa: BLE001
                     sources.append(None)
                     results[i] = _result(failed_metrics(f"{type(exc).__name__}: {exc}"))
@@ -338,7 +330,7 @@ class LocomotionTask:
             results: list[EvaluationResult | None] = [None] * n
             self._run_open_loop(batch, results)
             return results  # type: ignore[return-value]
-        if _is_bagel_graph(graph):
+        if isinstance(graph, bagel.Graph):
             return self.evaluate_batch(_with_parameters(graph, params), seeds)
         ev = graph.compile(batch=n)
         ev.set_parameters(params)
@@ -366,3 +358,12 @@ class LocomotionTask:
                     sim.step(targets[i])
                     sim.observe(obs[i])
         return [_result(s.outcome().metrics(robot)) for s in sims]
+
+
+def __getattr__(name: str) -> Any:
+    # the former name of simulate_episode, for existing code
+    if name == "run_episode":
+        warnings.warn("locomotion_env.run_episode is now called simulate_episode",
+                      DeprecationWarning, stacklevel=2)
+        return simulate_episode
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .controllers import OpenLoop
+from .binding import OpenLoop
 
 __all__ = ["sine_trot", "LEGS", "JOINTS"]
 

@@ -25,7 +25,7 @@ import numpy as np
 
 from .config import EnvConfig
 from .errors import LocomotionError
-from .evaluation import LocomotionTask, as_config, failed_metrics, run_episode
+from .evaluation import LocomotionTask, as_config, failed_metrics, simulate_episode
 from .fitness import EpisodeMetrics
 from .robot import RobotModel, load_robot
 
@@ -164,7 +164,7 @@ class PerturbedTask(LocomotionTask):
 
 def _one(controller: Any, robot: RobotModel, seed: int) -> EpisodeMetrics:
     try:
-        return run_episode(controller, robot, seed).metrics(robot)
+        return simulate_episode(controller, robot, seed).metrics(robot)
     except LocomotionError:
         raise
     except Exception as exc:  # noqa: BLE001 - a broken episode is a failed evaluation

@@ -25,6 +25,7 @@ import mujoco
 import numpy as np
 from mujoco import rollout as mj_rollout
 
+from .batching import ArraySource
 from .fitness import EpisodeMetrics, compute_metrics
 from .robot import RobotModel
 from .signals import Signals, derive_signals
@@ -365,7 +366,7 @@ class RolloutRunner:
     """Simulates many open-loop controllers with threaded ``mujoco.rollout``.
 
     The episodes advance together in chunks of :data:`CHUNK_SECONDS`; the controls of a
-    chunk are taken from each controller's :class:`~locomotion_env.controllers.ControlSource`
+    chunk are taken from each controller's :class:`~locomotion_env.batching.ControlSource`
     just before it is simulated, so an episode that has ended stops costing both physics
     and controller time. With ``nthread`` > 0 the controls of the next chunk are
     computed while the rollout threads simulate the current one (``mujoco.rollout``
@@ -435,8 +436,6 @@ class RolloutRunner:
         -------
         outcomes : list of Outcome
         """
-        from .controllers import ArraySource
-
         robot = self.robot
         cfg = robot.config
         if isinstance(sources, np.ndarray):

@@ -125,7 +125,7 @@ def replay_cmd(
     if "mujoco" not in sys.modules:
         os.environ.setdefault("MUJOCO_GL", "egl" if video is not None else "glfw")
     import locomotion_env
-    from locomotion_env.evaluation import as_config, run_episode
+    from locomotion_env.evaluation import as_config, simulate_episode
     from locomotion_env.render import view_states, write_video
 
     cfg = as_config(_config_of(graph, config))
@@ -134,7 +134,7 @@ def replay_cmd(
         cfg = cfg.replace(MaxTime=ms, EvaluationCountdown=min(cfg.countdown_ms, ms - cfg.control_period_ms)
                           if ms > cfg.control_period_ms else 0.0)
     robot = locomotion_env.load_robot(cfg)
-    outcome = run_episode(_load_controller(graph), robot, seed, record_states=True)
+    outcome = simulate_episode(_load_controller(graph), robot, seed, record_states=True)
     metrics = outcome.metrics(robot)
     end = "collision" if metrics.collided else (metrics.failure or "end of episode")
     console.print(f"simulated {metrics.duration_s:.2f} s ({end}); fitness {metrics.fitness:.6g}",

@@ -7,6 +7,7 @@ from evolve_helpers import tiny_run
 
 import bagel
 from locomotion_env import EnvConfig, bind_controller, load_robot
+from locomotion_env.batching import control_sequence
 
 
 def test_graph_controller_commands_what_the_environment_simulated():
@@ -18,8 +19,8 @@ def test_graph_controller_commands_what_the_environment_simulated():
     steps = [controller.step({}) for _ in range(60)]
     assert set(steps[0]) == set(robot.actuator_names)
     commanded = np.array([[s[name] for name in robot.actuator_names] for s in steps])
-    simulated, valid, _ = bind_controller(bagel.load_graph(run / "best.yml"), robot).sequence(
-        60, robot.config.control_period)
+    simulated, valid, _ = control_sequence(bind_controller(bagel.load_graph(run / "best.yml"), robot),
+                                           60, robot.config.control_period)
     assert valid == 60
     np.testing.assert_array_equal(commanded, simulated)
     flat = bagel.GraphController(run / "best_flat.yml")  # the c_bagel file drives the same

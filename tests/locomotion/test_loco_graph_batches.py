@@ -6,10 +6,9 @@ import numpy as np
 import pytest
 from loco_helpers import GRAPHS
 
+import bagel
 import locomotion_env as le
-from locomotion_env.controllers import graph_sources
-
-bagel = pytest.importorskip("bagel")
+from locomotion_env.batching import control_sources
 
 TWO_S = {"MaxTime": 2000}
 
@@ -40,7 +39,7 @@ def test_controls_of_a_group_equal_stepping_each_graph(cpg):
     robot = le.load_robot(le.EnvConfig.from_mapping(TWO_S))
     graphs = [cpg, *_variants(cpg, 2)]
     bound = [le.bind_controller(g, robot) for g in graphs]
-    sources = graph_sources(bound, 0.01, horizon=200)
+    sources = control_sources(bound, 0.01, horizon=200)
     for g, b, src in zip(graphs, bound, sources, strict=True):
         first, valid, _ = src.take(100)
         rest, valid2, _ = src.take(100)

@@ -94,7 +94,7 @@ def test_joint_sign_conventions(model, leg):
 def test_stands_for_5_s_under_a_zero_command():
     cfg = le.EnvConfig.from_mapping({"MaxTime": 5000})
     robot = le.load_robot(cfg)
-    out = le.run_episode(constant(robot), robot)
+    out = le.simulate_episode(constant(robot), robot)
     m = out.metrics(robot)
     assert not m.collided and not m.failed and m.duration_s == pytest.approx(5.0)
     s = out.signals
