@@ -28,8 +28,9 @@ import numpy as np
 
 import bagel
 from bagel.compile_cache import compiled_for
+from bagel.errors import did_you_mean
 
-from .errors import ControllerError, close_matches
+from .errors import ControllerError
 from .robot import RobotModel
 
 __all__ = ["OpenLoop", "BoundController", "GraphBinding", "OpenLoopBinding", "bind_controller",
@@ -91,7 +92,7 @@ def targets_from(value: Any, robot: RobotModel, what: str, n: int | None = None)
         for name, v in value.items():
             if name not in index:
                 raise ControllerError(f"{what}: output {name!r} names no actuator"
-                                      f"{close_matches(str(name), robot.actuator_names)}")
+                                      f"{did_you_mean(str(name), robot.actuator_names)}")
             out[..., index[name]] = v
         return out
     arr = np.asarray(value, dtype=float)
@@ -155,12 +156,12 @@ class GraphBinding(BoundController):
         for name in inputs:
             if name not in obs_index:
                 raise ControllerError(f"{self.name}: input {name!r} matches no observation"
-                                      f"{close_matches(name, obs_index)}")
+                                      f"{did_you_mean(name, obs_index)}")
         seen = set()
         for name in outputs:
             if name not in act_index:
                 raise ControllerError(f"{self.name}: output {name!r} names no actuator"
-                                      f"{close_matches(name, act_index)}")
+                                      f"{did_you_mean(name, act_index)}")
             if name in seen:
                 raise ControllerError(f"{self.name}: output {name!r} appears twice")
             seen.add(name)

@@ -7,15 +7,11 @@ so that the ``bolero`` command line prints it as one line and exits with status 
 
 from __future__ import annotations
 
-import difflib
-from collections.abc import Iterable
-
 __all__ = [
     "LocomotionError",
     "EnvConfigError",
     "RobotModelError",
     "ControllerError",
-    "close_matches",
 ]
 
 
@@ -34,10 +30,3 @@ class RobotModelError(LocomotionError):
 class ControllerError(LocomotionError):
     """A controller does not fit the robot (unknown output or input names, wrong shapes)."""
 
-
-def close_matches(word: str, candidates: Iterable[str]) -> str:
-    """Return a " (did you mean ...?)" hint for a misspelt name, or an empty string."""
-    matches = difflib.get_close_matches(word, list(candidates), n=3, cutoff=0.6)
-    if not matches:
-        return ""
-    return " (did you mean " + ", ".join(repr(m) for m in matches) + "?)"

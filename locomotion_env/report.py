@@ -7,7 +7,9 @@ import math
 from dataclasses import asdict
 from pathlib import Path
 
-from .errors import ControllerError, close_matches
+from bagel.errors import did_you_mean
+
+from .errors import ControllerError
 from .fitness import EpisodeMetrics
 
 __all__ = ["metrics_json", "metrics_rows", "find_graph_file", "TERM_UNITS"]
@@ -89,4 +91,4 @@ def find_graph_file(name: str | Path) -> Path:
     if found is not None:
         return found
     raise ControllerError(f"graph file {str(name)!r} not found (nor in {graphs_dir()})"
-                          f"{close_matches(Path(name).name, shipped_graph_names())}")
+                          f"{did_you_mean(Path(name).name, shipped_graph_names())}")

@@ -16,8 +16,10 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
+from bagel.errors import did_you_mean
+
 from .config import EnvConfig, resolve_scene_path
-from .errors import RobotModelError, close_matches
+from .errors import RobotModelError
 from .signals import SensorLayout
 
 __all__ = ["RobotModel", "load_robot", "parse_mjcf", "SENSOR_NAMES", "observation_names",
@@ -211,7 +213,7 @@ def _build(config: EnvConfig, robot_path: Path, ground_path: Path | None) -> Rob
         if mujoco.mj_name2id(alone, mujoco.mjtObj.mjOBJ_GEOM, foot) < 0:
             names = [alone.geom(i).name for i in range(alone.ngeom)]
             raise RobotModelError(f"{robot_path}: FeetNodeNames: no geom named {foot!r}"
-                                  f"{close_matches(foot, names)}")
+                                  f"{did_you_mean(foot, names)}")
     actuators, joints = _actuated_joints(alone, robot_path)
     _instrument(spec, alone, config, body, actuators, joints)
     spec.option.timestep = config.timestep
@@ -266,7 +268,7 @@ def _evaluation_body(model: mujoco.MjModel, name: str, path: Path) -> str:
         else:
             names = [model.body(i).name for i in range(1, model.nbody)]
             raise RobotModelError(f"{path}: EvaluationNodeName: no body (or free joint) named "
-                                  f"{name!r}{close_matches(name, names)}")
+                                  f"{name!r}{did_you_mean(name, names)}")
     jnt = model.body_jntadr[body]
     if model.body_jntnum[body] < 1 or int(model.jnt_type[jnt]) != _FREEJ:
         raise RobotModelError(f"{path}: EvaluationNodeName: body {model.body(body).name!r} has no "
