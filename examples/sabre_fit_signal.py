@@ -11,7 +11,7 @@ import numpy as np
 
 import bagel.cpg
 from bolero_core.evaluation import InProcessEvaluator
-from sabre import Sabre
+from sabre import Sabre, stop_message
 from sabre.tasks import SignalFitTask, pattern_graph, target_pattern
 
 phase = np.arange(50) / 50  # one gait cycle
@@ -29,4 +29,4 @@ for name, extra in (("fixed structure", {"fixed_structure": True}), ("SABRE", {}
     best = sabre.run(InProcessEvaluator(task))
     kernels = bagel.cpg.kernels_of(best.graph, "q")
     print(f"  -> best RMSE {best.fitness.values[0]:.4f} rad with {len(kernels)} kernel(s) "
-          f"after {sabre.evaluations} evaluations ({sabre.stop()})")
+          f"after {sabre.evaluations} evaluations ({stop_message(sabre.stop_reasons)})")

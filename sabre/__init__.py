@@ -9,21 +9,26 @@ Evolve a graph against any batch evaluator::
     best = sabre.run(InProcessEvaluator(task))        # task(graph, seed) -> EvaluationResult
     bagel.save_graph(best.graph, "best.yml")           # plain BAGEL YAML
 
-See ``docs/sabre.md`` for the configuration keys, the operators and checkpoints.
+An application joins the loop through hooks (:mod:`sabre.hooks`: records, checkpoints,
+progress, stop criteria of its own). See ``docs/sabre.md`` for the configuration keys,
+the operators and checkpoints.
 """
 
-from .algorithm import GenerationReport, Sabre, evaluation_seed
+from .algorithm import Sabre, evaluation_seed
 from .config import SabreConfig, config_from_dict, config_to_dict, load_config
 from .errors import CheckpointError, SabreConfigError, SabreError
 from .genome import FitnessMin, Genome
+from .hooks import CheckpointWriter, GenerationReport, RunHook, stop_message
 from .innovation import InnovationRegistry
 
 __all__ = [
     "CheckpointError",
+    "CheckpointWriter",
     "FitnessMin",
     "GenerationReport",
     "Genome",
     "InnovationRegistry",
+    "RunHook",
     "Sabre",
     "SabreBehaviorSearch",
     "SabreConfig",
@@ -34,6 +39,7 @@ __all__ = [
     "default_config_path",
     "evaluation_seed",
     "load_config",
+    "stop_message",
 ]
 
 

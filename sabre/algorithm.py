@@ -4,7 +4,10 @@ One generation: :meth:`Sabre.ask` breeds the individuals to evaluate (the first
 call builds the initial population), an :class:`~bolero_core.evaluation.Evaluator`
 maps them to fitness records, :meth:`Sabre.tell` assigns the fitness, speciates,
 updates the statistics, logbook and hall of fame, calls the per-generation
-callback and writes the checkpoint. Fitness is minimised.
+hooks (records, checkpoints, progress: :mod:`sabre.hooks`). :meth:`Sabre.run` is
+the one generation loop; an application joins it through hooks instead of driving
+``ask``/``tell`` itself. :meth:`Sabre.stop` says why a run is over, as a dict of
+criteria (pycma style). Fitness is minimised.
 
 All randomness of the variation comes from one ``numpy.random.Generator``; each
 evaluation's seed is derived from the run seed, the generation and the position
@@ -15,8 +18,8 @@ evaluation back-end or its number of workers.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+import time
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -27,6 +30,7 @@ from .checkpoint import read_checkpoint, write_checkpoint
 from .config import SabreConfig, config_from_dict, load_config
 from .errors import SabreError
 from .genome import Genome, genome_graph, same_individual
+from .hooks import CallbackHook, CheckpointWriter, GenerationReport, RunHook
 from .innovation import InnovationRegistry
 from .selection import sel_tournament, sort_by_fitness
 from .speciation import (
@@ -64,37 +68,6 @@ def evaluation_seed(seed: int, generation: int, index: int) -> int:
     ss = np.random.SeedSequence(entropy=seed,
                                 spawn_key=(_SEED_DOMAIN_EVALUATION, generation, index))
     return int(ss.generate_state(1, dtype=np.uint32)[0])
-
-
-@dataclass
-class GenerationReport:
-    """What the per-generation callback receives.
-
-    Attributes
-    ----------
-    generation : int
-        Index of the generation just evaluated (0 is the initial population).
-    evaluations : int
-        Evaluations so far, in total.
-    best_fitness : float
-        Lowest fitness found so far (hall of fame).
-    median_fitness : float
-        Median fitness of this generation.
-    best_metrics : dict of str to float
-        Metrics of the best individual so far.
-    n_species : int
-        Species after this generation's speciation.
-    threshold : float
-        Compatibility threshold for the next generation.
-    """
-
-    generation: int
-    evaluations: int
-    best_fitness: float
-    median_fitness: float
-    best_metrics: dict[str, float] = field(default_factory=dict)
-    n_species: int = 0
-    threshold: float = 0.0
 
 
 def _fitness_value(ind: Genome) -> float:
@@ -143,6 +116,9 @@ class Sabre:
     candidate : callable, optional
         Turns a genome into what the evaluator's task receives; default: its
         ``bagel.Graph`` (a plain, picklable graph).
+    hooks : sequence of RunHook, optional
+        Told about every generation and asked before each one whether to stop
+        (:mod:`sabre.hooks`), in order, before ``callback``.
 
     Attributes
     ----------
@@ -159,11 +135,19 @@ class Sabre:
         Number of evaluations so far.
     evaluations_to_target : int or None
         Evaluations spent until ``config.target_fitness`` was first reached.
+    hooks : list of RunHook
+    last_report : GenerationReport or None
+        The report of the last generation of this session.
+    stop_reasons : dict
+        What ended the last :meth:`run` (see :meth:`stop`).
+    checkpoint_extra : dict
+        The application data of the checkpoint this run was restored from.
     """
 
     def __init__(self, config: SabreConfig | dict | str | Path, initial_graph: Any = None, *,
                  evaluator: Any = None, callback: Callable[[GenerationReport], None] | None = None,
-                 candidate: Callable[[Genome], Any] | None = None) -> None:
+                 candidate: Callable[[Genome], Any] | None = None,
+                 hooks: Sequence[RunHook] = ()) -> None:
         if isinstance(config, str | Path):
             config = load_config(config)
         elif isinstance(config, dict):
@@ -189,14 +173,34 @@ class Sabre:
         self.logbook.header = ["gen", "nevals", "evals", "species", "threshold", "min",
                                "median", "mean", "max", "nodes", "edges"]
         self.hall_of_fame = tools.HallOfFame(config.hall_of_fame_size, similar=same_individual)
-        self._attach(evaluator, callback, candidate)
+        self.checkpoint_extra: dict[str, Any] = {}
+        self._attach(evaluator, callback, candidate, hooks)
 
-    def _attach(self, evaluator: Any, callback: Any, candidate: Any) -> None:
+    def _attach(self, evaluator: Any, callback: Any, candidate: Any,
+                hooks: Sequence[RunHook] = ()) -> None:
         self.evaluator = evaluator
         self.callback = callback
         self.candidate = candidate or genome_graph
+        self.hooks = list(hooks)
         self.toolbox = make_toolbox(self.config, self.registry)
         self.statistics = make_statistics()
+        self.last_report: GenerationReport | None = None
+        self.stop_reasons: dict[str, Any] = {}
+        self._run_hooks: list[RunHook] = []
+        self._session_start: float | None = None
+        self._session_evaluations = 0
+        self._asked_at = math.nan
+
+    def _active_hooks(self) -> list[RunHook]:
+        """Hooks in calling order: the object's, the running :meth:`run`'s, then the
+        configured checkpoint and the callback."""
+        active = [*self.hooks, *self._run_hooks]
+        path = self.config.checkpoint.path
+        if path is not None:
+            active.append(CheckpointWriter(path, self.config.checkpoint.every))
+        if self.callback is not None:
+            active.append(CallbackHook(self.callback))
+        return active
 
     # --- ask / tell ------------------------------------------------------------------------
 
@@ -206,6 +210,10 @@ class Sabre:
         Calling ``ask`` again before :meth:`tell` returns the same individuals.
         """
         if self.pending is None:
+            now = time.monotonic()
+            if self._session_start is None:
+                self._session_start = now
+            self._asked_at = now
             if self.generation == 0:
                 self.pending = self._initial_population()
             else:
@@ -221,6 +229,9 @@ class Sabre:
 
     def tell(self, results: Sequence[Any]) -> None:
         """Report the evaluation results of the individuals :meth:`ask` returned.
+
+        Ends the generation: speciation, statistics, logbook, hall of fame, then the
+        hooks and the callback get the :class:`GenerationReport`.
 
         Parameters
         ----------
@@ -241,22 +252,44 @@ class Sabre:
                     and result.fitness <= target):
                 self.evaluations_to_target = self.evaluations + i + 1
         self.evaluations += len(todo)
+        self._session_evaluations += len(todo)
         self.population, self.pending = self.pending, None
-        self._end_generation(len(todo))
+        self._end_generation(todo, list(results))
 
-    def stop(self) -> str | None:
-        """Why the run is over, or ``None`` while it continues."""
-        cfg = self.config
+    def stop(self) -> dict[str, Any]:
+        """Why the run is over: criterion -> value, empty while it continues (pycma style).
+
+        SABRE's own criteria come first (``target_fitness``, ``max_evaluations``,
+        ``max_generations``, ``max_stagnant_generations``), then the reasons of the
+        hooks (:meth:`RunHook.should_stop`). Empty in the middle of a generation
+        (between :meth:`ask` and :meth:`tell`). :func:`sabre.hooks.stop_message`
+        words them.
+        """
         if self.pending is not None:
-            return None
+            return {}
+        cfg = self.config
+        reasons: dict[str, Any] = {}
         if cfg.target_fitness is not None and self.best is not None \
                 and self.best.fitness.values[0] <= cfg.target_fitness:
-            return f"target fitness {cfg.target_fitness} reached"
+            reasons["target_fitness"] = cfg.target_fitness
         if cfg.max_evaluations is not None and self.evaluations >= cfg.max_evaluations:
-            return f"max_evaluations {cfg.max_evaluations} reached"
+            reasons["max_evaluations"] = cfg.max_evaluations
         if cfg.max_generations is not None and self.generation >= cfg.max_generations:
-            return f"max_generations {cfg.max_generations} reached"
-        return None
+            reasons["max_generations"] = cfg.max_generations
+        limit = getattr(cfg, "max_stagnant_generations", None)
+        if limit is not None and self.stagnant_generations() >= limit:
+            reasons["max_stagnant_generations"] = limit
+        for hook in self._active_hooks():
+            reasons.update(hook.should_stop(self))
+        return reasons
+
+    def stagnant_generations(self) -> int:
+        """Completed generations since the best fitness last became lower (0 before any)."""
+        best, last = math.inf, 0
+        for i, record in enumerate(self.logbook):
+            if record["min"] < best:
+                best, last = record["min"], i
+        return len(self.logbook) - 1 - last if len(self.logbook) else 0
 
     @property
     def best(self) -> Genome | None:
@@ -265,8 +298,13 @@ class Sabre:
 
     # --- run loop --------------------------------------------------------------------------
 
-    def run(self, evaluator: Any = None, resume: str | Path | None = None) -> Genome:
+    def run(self, evaluator: Any = None, resume: str | Path | None = None, *,
+            hooks: Sequence[RunHook] = ()) -> Genome:
         """Evolve until :meth:`stop` gives a reason; return the best genome.
+
+        This is SABRE's one generation loop: ``ask``, evaluate, ``tell`` (which calls
+        the hooks), until a criterion of SABRE's or of a hook holds. The reasons are
+        kept in :attr:`stop_reasons`.
 
         Parameters
         ----------
@@ -274,17 +312,25 @@ class Sabre:
             Back-end (default: the one given to the constructor).
         resume : str or Path, optional
             Checkpoint to continue from (its state replaces this object's).
+        hooks : sequence of RunHook, optional
+            Active during this call only, after the object's own hooks.
         """
         if resume is not None:
-            self.load_state_dict(read_checkpoint(resume))
+            self.load_state_dict(self._read(resume))
         evaluator = evaluator or self.evaluator
         if evaluator is None:
             raise SabreError("run() needs an evaluator")
-        while self.stop() is None:
-            todo = self.ask()
-            seeds = self.pending_seeds()
-            results = evaluator.map([self.candidate(g) for g in todo], seeds)
-            self.tell(results)
+        self._run_hooks = list(hooks)
+        self._session_start, self._session_evaluations = time.monotonic(), 0
+        try:
+            while not (reasons := self.stop()):
+                todo = self.ask()
+                seeds = self.pending_seeds()
+                results = evaluator.map([self.candidate(g) for g in todo], seeds)
+                self.tell(results)
+            self.stop_reasons = reasons
+        finally:
+            self._run_hooks = []
         return self.best
 
     # --- generations -----------------------------------------------------------------------
@@ -334,7 +380,7 @@ class Sabre:
                 offspring.append(child)
         return offspring
 
-    def _end_generation(self, nevals: int) -> None:
+    def _end_generation(self, evaluated: list[Genome], results: list[Any]) -> None:
         cfg = self.config
         gen = self.generation
         self.species, self.next_species_key = speciate(
@@ -347,18 +393,36 @@ class Sabre:
         record = self.statistics.compile(self.population)
         record["nodes"] = float(np.mean([g.n_nodes for g in self.population]))
         record["edges"] = float(np.mean([g.n_edges for g in self.population]))
-        self.logbook.record(gen=gen, nevals=nevals, evals=self.evaluations,
+        self.logbook.record(gen=gen, nevals=len(evaluated), evals=self.evaluations,
                             species=len(self.species), threshold=self.threshold, **record)
         self.generation += 1
-        if cfg.checkpoint.path is not None and self.generation % cfg.checkpoint.every == 0:
-            self.save_checkpoint(cfg.checkpoint.path)
-        if self.callback is not None:
-            best = self.best
-            self.callback(GenerationReport(
-                generation=gen, evaluations=self.evaluations,
-                best_fitness=best.fitness.values[0], median_fitness=float(record["median"]),
-                best_metrics=dict(best.metrics), n_species=len(self.species),
-                threshold=self.threshold))
+        self.last_report = report = self._report(gen, float(record["median"]), evaluated,
+                                                 results)
+        for hook in self._active_hooks():
+            hook.on_generation(self, report)
+
+    def _report(self, gen: int, median: float, evaluated: list[Genome],
+                results: list[Any]) -> GenerationReport:
+        cfg = self.config
+        best = self.best
+        now = time.monotonic()
+        generation_time = now - self._asked_at
+        elapsed = now - self._session_start if self._session_start is not None else math.nan
+        rate = self._session_evaluations / elapsed if elapsed > 0 else math.nan
+        left = []
+        if cfg.max_evaluations is not None and rate > 0:
+            left.append(max(0, cfg.max_evaluations - self.evaluations) / rate)
+        if cfg.max_generations is not None and math.isfinite(generation_time):
+            left.append(max(0, cfg.max_generations - self.generation) * generation_time)
+        return GenerationReport(
+            generation=gen, evaluations=self.evaluations,
+            best_fitness=best.fitness.values[0], median_fitness=median,
+            best_metrics=dict(best.metrics), n_species=len(self.species),
+            threshold=self.threshold, max_evaluations=cfg.max_evaluations,
+            max_generations=cfg.max_generations, evaluated=evaluated, results=results,
+            generation_time=generation_time, elapsed=elapsed,
+            session_evaluations=self._session_evaluations,
+            time_left=min(left) if left else None)
 
     # --- checkpoints -----------------------------------------------------------------------
 
@@ -380,20 +444,43 @@ class Sabre:
         bitgen = getattr(np.random, state["rng_class"])()
         bitgen.state = state["rng_state"]
         self.rng = np.random.Generator(bitgen)
-        self._attach(self.evaluator, self.callback, self.candidate)
+        self._attach(self.evaluator, self.callback, self.candidate, self.hooks)
 
-    def save_checkpoint(self, path: str | Path) -> Path:
-        """Write the run state to ``path`` atomically (pickle protocol 5)."""
-        return write_checkpoint(path, self.state_dict())
+    def save_checkpoint(self, path: str | Path, extra: Mapping[str, Any] | None = None) -> Path:
+        """Write the run state to ``path`` atomically (JSON and BAGEL YAML in a ZIP archive).
+
+        Parameters
+        ----------
+        path : str or Path
+            The checkpoint file (see :mod:`sabre.checkpoint`).
+        extra : mapping, optional
+            JSON data of the application, given back as :attr:`checkpoint_extra` by
+            :meth:`from_checkpoint`.
+        """
+        from .state import encode_state
+
+        data, texts = encode_state(self.state_dict(), extra)
+        return write_checkpoint(path, data, texts)
+
+    def _read(self, path: str | Path) -> dict[str, Any]:
+        from .state import decode_state
+
+        data, texts = read_checkpoint(path)
+        state, self.checkpoint_extra = decode_state(data, texts, str(path))
+        return state
 
     @classmethod
     def from_checkpoint(cls, path: str | Path, *, evaluator: Any = None,
                         callback: Callable[[GenerationReport], None] | None = None,
-                        candidate: Callable[[Genome], Any] | None = None) -> Sabre:
-        """Restore a run from a checkpoint; :meth:`run` then continues it."""
-        state = read_checkpoint(path)
+                        candidate: Callable[[Genome], Any] | None = None,
+                        hooks: Sequence[RunHook] = ()) -> Sabre:
+        """Restore a run from a checkpoint; :meth:`run` then continues it.
+
+        Loading never executes code. A damaged file or one whose content does not fit
+        raises :class:`~sabre.errors.CheckpointError` naming the file and the key.
+        """
         self = cls.__new__(cls)
         self.evaluator, self.callback, self.candidate = evaluator, callback, candidate
-        self.load_state_dict(state)
-        self._attach(evaluator, callback, candidate)
+        self.hooks = list(hooks)
+        self.load_state_dict(self._read(path))
         return self

@@ -31,7 +31,8 @@ from .errors import SabreError
 
 __all__ = ["SabreBehaviorSearch", "GraphPolicy", "default_config_path"]
 
-CHECKPOINT_FILE = "sabre_checkpoint.pickle"
+#: The checkpoint in a results folder (JSON and BAGEL YAML in a ZIP archive, no pickle).
+CHECKPOINT_FILE = "sabre_checkpoint.zip"
 BEST_GRAPH_FILE = "best_graph.yml"
 
 
@@ -204,9 +205,14 @@ class SabreBehaviorSearch(BehaviorSearch):
         best = sabre.best if sabre.best is not None else sabre.template
         return self._behavior(best)
 
+    def stop(self) -> dict[str, Any]:
+        """SABRE's stop reasons (see :meth:`sabre.Sabre.stop`); empty while it goes on."""
+        return self._require().stop()
+
     def is_behavior_learning_done(self) -> bool:
-        """True when SABRE's stop criterion holds (evaluations, generations, target)."""
-        return self._require().stop() is not None
+        """True when a stop criterion of SABRE's holds (evaluations, generations, target,
+        stagnation)."""
+        return bool(self.stop())
 
     def write_results(self, result_path: str | Path) -> None:
         """Write the checkpoint and the best graph (plain BAGEL YAML) into ``result_path``."""

@@ -177,6 +177,7 @@ class SabreConfig:
     max_evaluations: int | None = _opt(10000, "stop after this many evaluations", low=1)
     max_generations: int | None = _opt(None, "stop after this many generations", low=1)
     target_fitness: float | None = _opt(None, "stop once the best fitness is at most this")
+    max_stagnant_generations: int | None = _opt(None, "stop after this many generations without a lower best fitness", low=1)
     initial_graph: str | None = _opt(
         None, "graph file to start from (relative to the config file, then graphs_dir())")
     fixed_structure: bool = _opt(False, "mutate parameters only (for comparison with CMA-ES)")

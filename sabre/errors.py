@@ -50,7 +50,22 @@ class SabreConfigError(SabreError):
 
 
 class CheckpointError(SabreError):
-    """A checkpoint file is missing, unreadable or of another format version."""
+    """A checkpoint file is missing, damaged, of another format version or of wrong content.
+
+    Parameters
+    ----------
+    message : str
+        One line naming the file and, for wrong content, the key.
+    key : str, optional
+        Path of the offending key in the checkpoint, e.g. ``"genomes[3].fitness"``.
+    damaged : bool
+        True when the file is truncated or corrupt (an older checkpoint may do instead).
+    """
+
+    def __init__(self, message: str, key: str | None = None, damaged: bool = False) -> None:
+        super().__init__(message)
+        self.key = key
+        self.damaged = damaged
 
 
 def close_matches(word: str, candidates: Iterable[str]) -> str:

@@ -47,6 +47,18 @@ class InnovationRegistry:
         """
         return self.get((kind, self.next_id))
 
+    def items(self) -> list[tuple[Hashable, int]]:
+        """Every ``(key, id)`` pair, in the order the keys were first seen (for checkpoints)."""
+        return list(self._ids.items())
+
+    @classmethod
+    def from_items(cls, items: list[tuple[Hashable, int]], next_id: int) -> InnovationRegistry:
+        """The registry that :meth:`items` and :attr:`next_id` describe."""
+        registry = cls()
+        registry._ids = dict(items)
+        registry.next_id = int(next_id)
+        return registry
+
     def lookup(self, key: Hashable) -> int | None:
         """Id of ``key``, or ``None`` if it has never been registered."""
         return self._ids.get(key)

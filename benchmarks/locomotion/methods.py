@@ -156,7 +156,7 @@ def _run_sabre(trace: Trace, graph: Any, task: Any, budget: int, population: int
 
     cfg = sabre_config(trace.seed, budget, population, fixed, sigma, overrides)
     search = Sabre(cfg, initial_graph=graph)
-    while search.stop() is None and len(trace.fitness) < budget:
+    while not search.stop() and len(trace.fitness) < budget:
         todo = search.ask()[: budget - len(trace.fitness)]
         seeds = search.pending_seeds()[: len(todo)]
         graphs = [g.graph for g in todo]

@@ -265,7 +265,9 @@ class EvolutionRun:
                               dask=self.dask)
 
     def _check_stop(self, stop: StopFlag | None, started: float, generation_time: float) -> str:
-        reason = self.sabre.stop()
+        from sabre import stop_message
+
+        reason = stop_message(self.sabre.stop())
         if reason:
             return reason
         if stop:

@@ -96,3 +96,26 @@ class SignalEnvironment(Environment):
 
     def is_behavior_learning_done(self) -> bool:
         return False
+
+
+def quick_settings(**extra) -> dict:
+    """A short run (12 individuals, 6 generations) with busy structural operators."""
+    return {"seed": 7, "population_size": 12, "max_generations": 6,
+            "operators": {"add_edge": 0.2, "add_node": 0.2, "add_kernel": 0.2}, **extra}
+
+
+def state_summary(sabre) -> tuple:
+    """Everything observable of a run, for bit-identity comparisons."""
+    return (
+        [g.graph.to_yaml_string() for g in sabre.population],
+        [g.fitness.values for g in sabre.population],
+        [g.uid for g in sabre.population],
+        [dict(g.sigma) for g in sabre.population],
+        [(s.key, [m.uid for m in s.members], s.best_fitness, s.last_improved)
+         for s in sabre.species],
+        sabre.threshold, sabre.evaluations, sabre.generation,
+        repr(sabre.rng.bit_generator.state),
+        [dict(r) for r in sabre.logbook],
+        [(h.uid, h.fitness.values) for h in sabre.hall_of_fame],
+        sabre.registry.next_id,
+    )

@@ -7,7 +7,13 @@ from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 import pytest
-from sabre_helpers import phase_grid, start_pattern, two_kernel_task
+from sabre_helpers import (
+    phase_grid,
+    quick_settings,
+    start_pattern,
+    state_summary,
+    two_kernel_task,
+)
 
 from bolero_core.evaluation import EvaluationResult, Evaluator, InProcessEvaluator
 from sabre import CheckpointError, Sabre, SabreError, evaluation_seed
@@ -24,23 +30,6 @@ def one_kernel_task() -> SignalFitTask:
     return SignalFitTask(target_pattern(phase, ONE_KERNEL, 0.1), phase)
 
 
-def state_summary(sabre: Sabre) -> tuple:
-    """Everything observable of a run, for bit-identity comparisons."""
-    return (
-        [g.graph.to_yaml_string() for g in sabre.population],
-        [g.fitness.values for g in sabre.population],
-        [g.uid for g in sabre.population],
-        [dict(g.sigma) for g in sabre.population],
-        [(s.key, [m.uid for m in s.members], s.best_fitness, s.last_improved)
-         for s in sabre.species],
-        sabre.threshold, sabre.evaluations, sabre.generation,
-        pickle.dumps(sabre.rng.bit_generator.state),
-        [dict(r) for r in sabre.logbook],
-        [(h.uid, h.fitness.values) for h in sabre.hall_of_fame],
-        sabre.registry.next_id,
-    )
-
-
 def test_fits_a_joint_trajectory_within_a_budget():
     # one asymmetric Gaussian (rad over the gait cycle), from a different start kernel
     sabre = Sabre({"seed": 1, "population_size": 30, "max_evaluations": 2000,
@@ -48,7 +37,7 @@ def test_fits_a_joint_trajectory_within_a_budget():
     best = sabre.run(InProcessEvaluator(one_kernel_task()))
     assert best.fitness.values[0] <= 0.01
     assert sabre.evaluations_to_target is not None and sabre.evaluations_to_target <= 2000
-    assert "target fitness" in sabre.stop()
+    assert sabre.stop() == sabre.stop_reasons == {"target_fitness": 0.01}
 
 
 def test_structure_search_adds_the_kernel_that_fixed_structure_lacks():
@@ -64,11 +53,6 @@ def test_structure_search_adds_the_kernel_that_fixed_structure_lacks():
 
     assert len(bagel.cpg.kernels_of(best.graph, "q")) >= 2
     assert all(g.n_nodes == 3 for g in fixed.population)  # fixed mode never changes structure
-
-
-def quick_settings(**extra) -> dict:
-    return {"seed": 7, "population_size": 12, "max_generations": 6,
-            "operators": {"add_edge": 0.2, "add_node": 0.2, "add_kernel": 0.2}, **extra}
 
 
 def test_same_seed_same_run_and_other_seed_other_run():
@@ -144,6 +128,7 @@ def test_interrupted_and_resumed_run_is_bit_identical(tmp_path):
     with pytest.raises(Interrupt):  # dies while evaluating generation 4
         interrupted.run(FailingEvaluator(task, fail_at=5))
     assert path.is_file() and not list(tmp_path.glob(".*.tmp"))
+    assert not interrupted.stop()  # nothing said stop: the evaluator raised
 
     resumed = Sabre.from_checkpoint(path)
     assert resumed.generation == 4
@@ -192,10 +177,6 @@ def test_ask_tell_contract():
     assert all(np.isfinite(g.fitness.values[0]) for g in sabre.population)
 
 
-def test_bad_checkpoints_are_clear_errors(tmp_path):
+def test_missing_checkpoint_is_a_clear_error(tmp_path):
     with pytest.raises(CheckpointError, match="no such checkpoint"):
         Sabre.from_checkpoint(tmp_path / "missing.ckpt")
-    junk = tmp_path / "junk.ckpt"
-    junk.write_bytes(pickle.dumps({"format": "other"}))
-    with pytest.raises(CheckpointError, match="not a SABRE checkpoint"):
-        Sabre.from_checkpoint(junk)
