@@ -16,7 +16,6 @@ import locomotion_env as le
 from locomotion_env.gym_env import DEFAULT_START_POSE_NOISE, RATE_BOUND
 
 CFG = {"MaxTime": 1500, "EvaluationCountdown": 500}
-ROBOTS = Path(__file__).resolve().parents[2] / "robots"
 
 
 def _episode_seed(seed: int) -> int:
@@ -92,7 +91,7 @@ def test_actions_are_normalised_onto_the_control_range():
 
 
 def test_normalised_actions_need_a_control_range(tmp_path):
-    text = (ROBOTS / "easy4.xml").read_text(encoding="utf-8")
+    text = Path(le.load_robot(le.EnvConfig()).robot_path).read_text(encoding="utf-8")
     assert text.count(' ctrlrange="-3.14159 3.14159"') == 1  # the actuators' default class
     robot = tmp_path / "no_ctrlrange.xml"
     robot.write_text(text.replace(' ctrlrange="-3.14159 3.14159"', ""), encoding="utf-8")
