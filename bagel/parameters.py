@@ -202,6 +202,22 @@ class ParameterView:
         except KeyError:
             raise BagelError(f"unknown parameter {name!r}{did_you_mean(name, self.names)}") from None
 
+    def where(self, slot: ParamSlot) -> str:
+        """``file:line: node 'n' (id 3)`` (or ``edge 4 ('a' -> 'b')``): where ``slot``'s value
+        was written (the node's line for a port the file does not list)."""
+        g = _level(self.graph, slot.path)
+        source = g.source or "<graph>"
+        if slot.kind == "weight":
+            e = g.edges[slot.a]
+            nodes = g.node_map()
+            what = f"edge {slot.a} ({nodes[e.from_id].name!r} -> {nodes[e.to_id].name!r})"
+            return f"{e.location or source}: {what}"
+        node = g.node(slot.a)
+        loc = node.location
+        if slot.kind != "extern":
+            loc = node.inputs[slot.b].location or loc  # type: ignore[index]
+        return f"{loc or source}: {node.describe()}"
+
     def _read(self, slot: ParamSlot, cache: dict | None = None) -> float:
         g = _level(self.graph, slot.path)
         if slot.kind == "weight":

@@ -12,10 +12,11 @@ import math
 import numbers
 
 from .errors import BagelError, did_you_mean
+from .limits import MAX_GRAPH_NODES, MAX_NAME_LENGTH, MAX_NODE_ID, MAX_SUBGRAPH_DEPTH
 from .model import Edge, Graph, Node
 from .nodetypes import MERGE_TYPES, NODE_TYPES
 
-__all__ = ["validate"]
+__all__ = ["validate", "validate_level", "check_declarations"]
 
 
 def _where(graph: Graph, item) -> str:
@@ -33,6 +34,10 @@ def _check_name(graph: Graph, node: Node, name, what: str) -> None:
     if not isinstance(name, str) or not name:
         raise BagelError(f"{_where(graph, node)}: {node.describe()}: {what} must be a non-empty "
                          f"string, got {name!r}")
+    if len(name) > MAX_NAME_LENGTH:
+        raise BagelError(f"{_where(graph, node)}: {node.describe()}: {what} is {len(name)} "
+                         f"characters long; c_bagel keeps only {MAX_NAME_LENGTH} "
+                         "(bagel.limits.MAX_NAME_LENGTH)")
     if any(ord(c) < 32 for c in name):
         raise BagelError(f"{_where(graph, node)}: {node.describe()}: {what} {name!r} contains "
                          "control characters")
@@ -67,8 +72,10 @@ def _expected_ports(graph: Graph, node: Node) -> tuple[list[str] | int, list[str
 
 def _check_node(graph: Graph, node: Node) -> None:
     where = _where(graph, node)
-    if not isinstance(node.id, int) or isinstance(node.id, bool) or node.id < 0:
-        raise BagelError(f"{where}: {node.describe()}: node id must be a non-negative integer")
+    if not isinstance(node.id, int) or isinstance(node.id, bool) or not 1 <= node.id <= MAX_NODE_ID:
+        raise BagelError(f"{where}: {node.describe()}: node id must be an integer from 1 to "
+                         f"{MAX_NODE_ID} (c_bagel stops evaluating at an id 0 and reads ids "
+                         "with atol)")
     _check_name(graph, node, node.name, "node name")
     if node.type not in NODE_TYPES:
         raise BagelError(f"{where}: {node.describe()}: unknown node type {node.type!r}"
@@ -119,18 +126,22 @@ def _check_edge(graph: Graph, k: int, e: Edge, nodes: dict[int, Node]) -> None:
                          f"{dst.describe()} has {len(dst.inputs)} input port(s)")
     if src.type == "OUTPUT":
         raise BagelError(f"{where}: invalid connection: an edge cannot start at OUTPUT node "
-                         f"{src.name!r} (c_bagel drops such edges)")
+                         f"{src.name!r} (c_bagel cannot create it and crashes)")
     if dst.type == "INPUT":
         raise BagelError(f"{where}: invalid connection: an edge cannot end at INPUT node "
-                         f"{dst.name!r} (c_bagel drops such edges)")
+                         f"{dst.name!r} (c_bagel cannot create it and crashes)")
     if not _is_number(e.weight):
         raise BagelError(f"{where}: weight must be a number, got {e.weight!r}")
 
 
-def _validate(graph: Graph, active: list[int]) -> None:
-    if id(graph) in active:
-        raise BagelError(f"{graph.source or '<graph>'}: graph contains itself as a sub-graph")
-    active.append(id(graph))
+def validate_level(graph: Graph) -> None:
+    """Check one graph level: its nodes, ports and edges (not its sub-graphs' contents).
+
+    Raises
+    ------
+    BagelError
+        On the first problem found.
+    """
     ids: dict[int, Node] = {}
     names: dict[str, Node] = {}
     for node in graph.nodes:
@@ -150,21 +161,68 @@ def _validate(graph: Graph, active: list[int]) -> None:
             if not _is_number(getattr(spec, attr)) or math.isnan(getattr(spec, attr)):
                 where = f"{spec.location}: " if spec.location else ""
                 raise BagelError(f"{where}parameter {name!r}: {attr} must be a number")
+
+
+def _validate(graph: Graph, active: list[int], depth: int) -> int:
+    """Check ``graph`` and its sub-graphs; return its node count with instances expanded."""
+    if id(graph) in active:
+        raise BagelError(f"{graph.source or '<graph>'}: graph contains itself as a sub-graph")
+    if depth > MAX_SUBGRAPH_DEPTH:
+        raise BagelError(f"{graph.source or '<graph>'}: sub-graphs nested more than "
+                         f"{MAX_SUBGRAPH_DEPTH} levels deep (bagel.limits.MAX_SUBGRAPH_DEPTH)")
+    active.append(id(graph))
+    validate_level(graph)
+    count = 0
     for node in graph.nodes:
+        count += 1
         if node.type == "SUBGRAPH":
-            _validate(node.subgraph, active)  # type: ignore[arg-type]
+            count += _validate(node.subgraph, active, depth + 1)  # type: ignore[arg-type]
+        if count > MAX_GRAPH_NODES:
+            raise BagelError(f"{_where(graph, node)}: {node.describe()}: the graph expands to "
+                             f"more than {MAX_GRAPH_NODES} nodes with its sub-graph instances "
+                             "(bagel.limits.MAX_GRAPH_NODES)")
     active.pop()
+    return count
+
+
+def check_declarations(graph: Graph) -> None:
+    """Check the ``parameters:`` declarations of ``graph`` and its sub-graphs.
+
+    Every declared name must exist, lower <= upper, and the value the graph holds must lie
+    within the bounds (a NaN never does); the error names where the value was written.
+
+    Raises
+    ------
+    BagelError
+        On the first problem found.
+    """
+    if not (graph.parameters or any(n.subgraph is not None and n.subgraph.parameters
+                                    for _, n in graph.iter_subgraphs())):
+        return
+    from .parameters import ParameterView
+
+    view = ParameterView(graph, declared_only=True)
+    for slot, value, lo, hi in zip(view.slots, view.get().tolist(), view.lower.tolist(),
+                                   view.upper.tolist(), strict=True):
+        if lo <= value <= hi:
+            continue
+        raise BagelError(f"{view.where(slot)}: parameter {slot.name!r}: value {value} is "
+                         f"outside its declared bounds [{lo}, {hi}]")
 
 
 def validate(graph: Graph) -> None:
     """Check ``graph`` and raise a one-line :class:`BagelError` on the first problem.
 
     Checks: known node and merge types; port counts (fixed for atomic types, from the child
-    graph for SUBGRAPH, from the registered class for EXTERN); unique node ids and names and
-    unique port names; numbers where numbers belong; edges whose ends exist, whose port
-    indices are in range, that neither start at an OUTPUT nor end at an INPUT node;
-    sub-graphs (recursively, and not containing themselves); registered extern names and
-    their parameters; the ``parameters:`` declarations (names that exist, lower <= upper).
+    graph for SUBGRAPH, from the registered class for EXTERN); node ids from 1 to
+    :data:`bagel.limits.MAX_NODE_ID`, unique ids and names, unique port names, names of at
+    most :data:`bagel.limits.MAX_NAME_LENGTH` characters; numbers where numbers belong;
+    edges whose ends exist, whose port indices are in range, that neither start at an
+    OUTPUT nor end at an INPUT node; sub-graphs (recursively, not containing themselves,
+    at most :data:`bagel.limits.MAX_SUBGRAPH_DEPTH` levels, at most
+    :data:`bagel.limits.MAX_GRAPH_NODES` nodes in all); registered extern names and their
+    parameters; the ``parameters:`` declarations (names that exist, lower <= upper, the
+    current value within the bounds).
 
     Parameters
     ----------
@@ -176,9 +234,5 @@ def validate(graph: Graph) -> None:
     BagelError
         On the first problem found.
     """
-    _validate(graph, [])
-    if graph.parameters or any(n.subgraph is not None and n.subgraph.parameters
-                               for _, n in graph.iter_subgraphs()):
-        from .parameters import ParameterView
-
-        ParameterView(graph)
+    _validate(graph, [], 0)
+    check_declarations(graph)

@@ -66,7 +66,7 @@ def test_input_entering_late_keeps_the_order():
     g = bagel.Graph.from_yaml_string(PARENT.replace("- {id: 5, type: PIPE", "- {id: 8, type: COS, "
                                                     "name: g}\n- {id: 5, type: PIPE")
                                      + "- {fromNodeId: 8, toNodeId: 4, weight: 0.7, "
-                                       "ignore_for_sort: 1}\n- {fromNodeId: 4, toNodeId: 8}\n",
+                                       "ignore_for_sort: 1}\n- {fromNodeId: 4, toNodeId: 8, weight: 1}\n",
                                      base_dir=BAGEL_DATA)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", bagel.BagelWarning)
@@ -83,10 +83,10 @@ nodes:
 - {id: 3, type: PIPE, name: B}
 - {id: 4, type: OUTPUT, name: y}
 edges:
-- {fromNodeId: 3, toNodeId: 2}
-- {fromNodeId: 2, toNodeId: 3}
-- {fromNodeId: 1, toNodeId: 2}
-- {fromNodeId: 3, toNodeId: 4}
+- {fromNodeId: 3, toNodeId: 2, weight: 1}
+- {fromNodeId: 2, toNodeId: 3, weight: 1}
+- {fromNodeId: 1, toNodeId: 2, weight: 1}
+- {fromNodeId: 3, toNodeId: 4, weight: 1}
 """)
     flat = bagel.flatten(g)
     xs = np.ones((4, 1))

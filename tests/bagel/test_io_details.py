@@ -13,7 +13,8 @@ from bagel.flattening import ORDER_NODE_NAME, flatten_with_names
 
 
 def test_defaults_for_missing_keys():
-    g = bagel.Graph.from_yaml_string("""\
+    with pytest.warns(bagel.BagelWarning) as record:
+        g = bagel.Graph.from_yaml_string("""\
 nodes:
 - {type: INPUT}
 - {type: ATAN2, inputs: [{bias: 0.5}]}
@@ -22,11 +23,18 @@ edges:
 - {fromNodeId: 1, toNodeId: 2, toNodeInputIdx: 1}
 - {fromNodeId: 2, toNodeId: 7}
 """)
+    messages = [str(w.message) for w in record]
+    # a listed port's missing type and default: c_bagel reads uninitialised memory
+    assert any(m.startswith("<string>:3: node 'node_2' (id 2): input port 0 gives no 'type' or "
+                            "'default'") and "not portable" in m for m in messages)
+    # a missing weight is c_bagel's 0.0, warned once per file with the first place
+    assert any(m.startswith("<string>:6: edge 0 ('node_1' -> 'node_2'): no 'weight' (1 more in "
+                            "this file)") for m in messages)
     x, f, y = g.nodes
     assert (x.id, x.name, f.id, f.name, y.name) == (1, "node_1", 2, "node_2", "node_7")
     assert [p.name for p in f.inputs] == ["in_00000", "in2"]  # listed, then c_bagel default
     assert (f.inputs[0].merge, f.inputs[0].bias, f.inputs[0].default) == ("SUM", 0.5, 0.0)
-    assert g.edges[0].weight == 1.0 and g.edges[0].from_output == 0
+    assert g.edges[0].weight == 0.0 and g.edges[0].from_output == 0
     assert g.edges[0].ignore_for_sort is False
     assert y.extra == {"outputCount": 1}
 
@@ -35,11 +43,11 @@ def test_single_mapping_instead_of_list_and_mixed_edge_styles():
     g = bagel.Graph.from_yaml_string("""\
 nodes:
 - {id: 4, type: INPUT, name: a}
-- {id: 5, type: PIPE, name: p, inputs: {name: value, type: MAX, bias: -1}}
+- {id: 5, type: PIPE, name: p, inputs: {name: value, type: MAX, bias: -1, default: 0}}
 - {id: 6, type: OUTPUT, name: y}
 edges:
 - {fromNodeId: 4, fromNodeOutput: out1, toNode: p, toNodeInputIdx: 0, weight: 2}
-- {fromNode: p, fromNodeOutputIdx: 0, toNodeId: 6, toNodeInput: in1}
+- {fromNode: p, fromNodeOutputIdx: 0, toNodeId: 6, toNodeInput: in1, weight: 1}
 """)
     assert g.node(5).inputs[0].name == "value"
     assert g.compile().step([3.0]).tolist() == [6.0]

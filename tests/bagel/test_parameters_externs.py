@@ -128,9 +128,9 @@ nodes:
 - {id: 3, type: OUTPUT, name: total}
 - {id: 4, type: OUTPUT, name: n}
 edges:
-- {fromNode: x, toNode: acc, toNodeInput: x}
-- {fromNode: acc, fromNodeOutput: sum, toNode: total}
-- {fromNode: acc, fromNodeOutput: count, toNode: n}
+- {fromNode: x, toNode: acc, toNodeInput: x, weight: 1}
+- {fromNode: acc, fromNodeOutput: sum, toNode: total, weight: 1}
+- {fromNode: acc, fromNodeOutput: count, toNode: n, weight: 1}
 """
 
 

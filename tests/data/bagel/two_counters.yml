@@ -19,6 +19,6 @@ edges:
 - {fromNodeId: 1, fromNodeOutputIdx: 0, toNodeId: 3, toNodeInputIdx: 0, weight: 2.0}
 - {fromNode: a, fromNodeOutput: total, toNode: a_total, toNodeInput: in1, weight: 1.0}
 - {fromNode: b, fromNodeOutput: total, toNode: b_total, toNodeInput: in1, weight: 1.0}
-- {fromNode: b, fromNodeOutput: echo, toNode: b_echo, toNodeInput: in1, weight: 1.0}
+- {fromNode: b, fromNodeOutputIdx: 1, toNode: b_echo, toNodeInput: in1, weight: 1.0}
 parameters:
   b/acc.in1.bias: {lower: -1.0, upper: 1.0, description: drift of counter b}
