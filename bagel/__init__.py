@@ -16,7 +16,7 @@ from .externs import ExternNode, register_extern, registered_externs, unregister
 from .io import load_graph, save_graph
 from .model import Edge, Graph, InputPort, Node, OutputPort, ParameterSpec
 from .nodetypes import MERGE_TYPES, NODE_TYPES
-from .order import delay_edges, evaluation_order
+from .order import delay_edges, evaluation_order, unevaluated_nodes
 from .parameters import ParameterView
 from .structure import parameter_table, structure_key
 from .validate import validate
@@ -45,6 +45,7 @@ __all__ = [
     "registered_externs",
     "save_graph",
     "structure_key",
+    "unevaluated_nodes",
     "unregister_extern",
     "validate",
 ]

@@ -2,7 +2,9 @@
 
 Every value slot of the :class:`bagel.plan.Plan` is a row of one preallocated array of
 shape (n_slots, batch); a step is straight-line code calling one numpy ufunc per arithmetic
-operation with a preallocated ``out`` buffer, so no array is allocated inside a step.
+operation with a preallocated ``out`` buffer, so no array is allocated inside a step
+(transcendental functions and the median are :mod:`bagel.libm`'s, the C library's and
+c_bagel's, so each instance computes exactly what the single-instance code computes).
 Operations whose value cannot change between steps (:mod:`bagel.dataflow`) are computed by
 the same ufuncs when the step function is built (after each parameter change).
 Delays need no copies: a slot read before its writer runs still holds the previous step's
@@ -16,6 +18,7 @@ from __future__ import annotations
 import numpy as np
 
 from .dataflow import analyse
+from .libm import VECTOR, into, median_columns
 from .nodetypes import EPSILON, SIGMOID_SLOPE
 from .plan import OpPlan, Plan, PortPlan
 
@@ -24,11 +27,12 @@ __all__ = ["BatchCode", "BatchProgram", "generate_batch_source"]
 _UFUNCS = {
     "_mul": np.multiply, "_add": np.add, "_div": np.divide, "_less": np.less,
     "_greater": np.greater, "_not": np.logical_not, "_fabs": np.fabs, "_sqrt": np.sqrt,
-    "_exp": np.exp, "_copy": np.copyto, "_median": np.median, "_where": np.where,
-    "_sin": np.sin, "_cos": np.cos, "_tan": np.tan, "_asin": np.arcsin, "_acos": np.arccos,
-    "_tanh": np.tanh, "_atan2": np.arctan2, "_fmod": np.fmod,
-    # the C library's pow, as the single-instance back-end (numpy's power has its own SIMD code)
-    "_pow": np.float_power,
+    "_copy": np.copyto, "_median": median_columns, "_where": np.where, "_fmod": np.fmod,
+    # the C library's functions, as the single-instance back-end and c_bagel (bagel.libm)
+    "_exp": into(VECTOR["EXP"]), "_sin": into(VECTOR["SIN"]), "_cos": into(VECTOR["COS"]),
+    "_tan": into(VECTOR["TAN"]), "_asin": into(VECTOR["ASIN"]), "_acos": into(VECTOR["ACOS"]),
+    "_tanh": into(VECTOR["TANH"]), "_atan2": into(VECTOR["ATAN2"]),
+    "_pow": np.float_power,  # the C library's pow (numpy's power has its own SIMD code)
 }
 _UNARY = {"SIN": "_sin", "COS": "_cos", "TAN": "_tan", "ASIN": "_asin", "ACOS": "_acos",
           "TANH": "_tanh", "SQRT": "_sqrt", "ABS": "_fabs"}
@@ -151,7 +155,7 @@ class _Gen:
                     L.append(f"_copy(E[{i}], {v})")
                 else:
                     L.append(f"_mul({v}, {w}, E[{i}])")
-            L.append(f"_median(E[:{len(edges)}], axis=0, out={m})")
+            L.append(f"_median(E[:{len(edges)}], {m})")
             L.append(f"_add({m}, {b}, {m})")
         elif kind == "NORM":
             L.append(f"_mul({b}, {b}, {m})")
@@ -198,7 +202,9 @@ class _Gen:
             return
         out = out or f"v{op.outs[0]}"
         a = args
-        if op.kind == "DIVIDE":
+        if op.kind == "ZERO":  # an output of a node that is never evaluated
+            L.append(f"_copy({out}, 0.0)")
+        elif op.kind == "DIVIDE":
             L.append(f"_div(1.0, {a[0]}, {out})")
         elif op.kind == "FSIGMOID":
             # 1 / (1 + exp(-(slope * x))); (-slope) * x == -(slope * x) exactly
@@ -344,8 +350,7 @@ class BatchProgram:
         """``inputs`` shape (n_steps, batch, n_inputs) -> outputs (n_steps, batch, n_outputs).
 
         Each instance gets what a single-instance evaluator stepping it gives, bit for bit
-        (:mod:`bagel.codegen_sequence`); :meth:`step` uses numpy's own sin, exp, ... (which
-        may differ from the C library's by an ulp).
+        (:mod:`bagel.codegen_sequence`), as :meth:`step` does.
         """
         program = self._sequence()
         if self._prepared is None:

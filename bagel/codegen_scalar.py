@@ -25,6 +25,8 @@ import math
 import numpy as np
 
 from .dataflow import Dataflow, analyse
+from .libm import c_median as _median
+from .libm import guard as _guard
 from .nodetypes import EPSILON, SIGMOID_SLOPE
 from .plan import OpPlan, Plan, PortPlan
 
@@ -32,16 +34,6 @@ __all__ = ["ScalarCode", "ScalarProgram", "generate_scalar_source"]
 
 _NAN = math.nan
 _INF = math.inf
-
-
-def _guard(f):
-    def g(*args):
-        try:
-            return f(*args)
-        except ValueError:
-            return _NAN
-
-    return g
 
 
 def _recip(x: float) -> float:
@@ -66,16 +58,6 @@ def _pow(x: float, y: float) -> float:
 def _fmod(x: float, y: float) -> float:
     with np.errstate(all="ignore"):
         return float(np.fmod(np.float64(x), np.float64(y)))
-
-
-def _median(values: tuple[float, ...]) -> float:
-    if any(v != v for v in values):
-        return _NAN
-    s = sorted(values)
-    n = len(s)
-    if n % 2:
-        return s[n // 2]
-    return (s[n // 2] + s[n // 2 - 1]) / 2.0
 
 
 #: function name in generated code -> (fast implementation, safe implementation)
@@ -225,6 +207,8 @@ class _Gen(_MergeCode):
     def function(self, kind: str, args: list[str]) -> str:
         if kind in ("PIPE", "INPUT", "OUTPUT"):
             return args[0]
+        if kind == "ZERO":
+            return "0.0"
         if kind == "DIVIDE":
             return f"_recip({args[0]})" if self.safe else f"1.0 / {args[0]}"
         if kind == "FSIGMOID":

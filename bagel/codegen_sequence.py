@@ -23,45 +23,19 @@ that have them.
 from __future__ import annotations
 
 import ast
-import math
 
 import numpy as np
 
-from .codegen_scalar import _EPS, _RISKY, _SLOPE, _Gen, _guard, _median, _MergeCode
+from .codegen_scalar import _EPS, _RISKY, _SLOPE, _Gen, _MergeCode
 from .codegen_scalar import _FUNCS as _SCALAR_FUNCS
 from .dataflow import Dataflow, analyse
+from .libm import VECTOR, c_median, median_columns
 from .plan import OpPlan, Plan, PortPlan
 
 __all__ = ["SequenceProgram", "generate_sequence_source", "PIECE_ELEMENTS"]
 
-_ERRORS = (ValueError, ZeroDivisionError, OverflowError)
 #: Values per sequence in one piece of a long run (small enough for the CPU cache).
 PIECE_ELEMENTS = 8192
-
-
-def _exp_c(x: float) -> float:
-    try:
-        return math.exp(x)
-    except OverflowError:
-        return math.inf
-
-
-def _elementwise(fast, safe):
-    """``f(*arrays)``: ``fast`` (a :mod:`math` function) on every element; where it raises,
-    ``safe`` (the C result) on every element instead."""
-
-    def apply(*args):
-        if not any(isinstance(a, np.ndarray) for a in args):
-            return safe(*(float(a) for a in args))
-        arrays = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in args))
-        flat = [a.ravel().tolist() for a in arrays]
-        try:
-            values = list(map(fast, *flat))
-        except _ERRORS:
-            values = list(map(safe, *flat))
-        return np.array(values, dtype=float).reshape(arrays[0].shape)
-
-    return apply
 
 
 def _vmin(first, *values):
@@ -80,7 +54,8 @@ def _vmax(first, *values):
 
 
 def _vmedian(values):
-    return np.median(np.stack(np.broadcast_arrays(*values)), axis=0)
+    arrays = [np.asarray(v, dtype=float) for v in values]
+    return median_columns(np.stack(np.broadcast_arrays(*arrays)))
 
 
 def _col(x):
@@ -117,14 +92,14 @@ def _full(x, shape: tuple[int, int]) -> np.ndarray:
 
 
 _VECTOR_FUNCS = {
-    "_vsin": _elementwise(math.sin, _guard(math.sin)),
-    "_vcos": _elementwise(math.cos, _guard(math.cos)),
-    "_vtan": _elementwise(math.tan, _guard(math.tan)),
-    "_vasin": _elementwise(math.asin, _guard(math.asin)),
-    "_vacos": _elementwise(math.acos, _guard(math.acos)),
-    "_vtanh": _elementwise(math.tanh, math.tanh),
-    "_vatan2": _elementwise(math.atan2, math.atan2),
-    "_vexp": _elementwise(math.exp, _exp_c),
+    "_vsin": VECTOR["SIN"],
+    "_vcos": VECTOR["COS"],
+    "_vtan": VECTOR["TAN"],
+    "_vasin": VECTOR["ASIN"],
+    "_vacos": VECTOR["ACOS"],
+    "_vtanh": VECTOR["TANH"],
+    "_vatan2": VECTOR["ATAN2"],
+    "_vexp": VECTOR["EXP"],
     "_vpow": np.float_power,  # the C library's pow, element by element
     "_vfmod": np.fmod,  # exact in any correct implementation
     "_vsqrt": np.sqrt,
@@ -225,6 +200,8 @@ class _VectorGen(_MergeCode):
     def function(self, kind: str, a: list[str]) -> str:
         if kind in ("PIPE", "INPUT", "OUTPUT"):
             return a[0]
+        if kind == "ZERO":
+            return "0.0"
         if kind == "DIVIDE":
             return f"_vdiv(1.0, {a[0]})"
         if kind == "FSIGMOID":
@@ -500,7 +477,7 @@ class SequenceProgram:
         namespace = dict(_VECTOR_FUNCS)
         namespace.update({"_array": np.array, "_col": _col, "_at": _at, "_rows": _rows,
                           "_shift": _shift, "_last": _last, "_full": _full,
-                          "_median": _median, "_min": min, "_max": max})
+                          "_median": c_median, "_min": min, "_max": max})
         for name, (fast, safe) in _SCALAR_FUNCS.items():  # the block loops' helpers
             namespace[name] = fast
             namespace[f"{name}_s"] = safe

@@ -1,6 +1,7 @@
 """The graph evaluator (:class:`GraphEvaluator`): steps one graph instance or a batch of instances.
 
-Back-ends (all compute the same numbers; tests hold them to 1e-12):
+Back-ends (all compute the same numbers, bit for bit, as c_bagel does: the C library's
+functions through :mod:`bagel.libm` everywhere):
 
 ``"interpreter"``
     The reference interpreter (:mod:`bagel.interpreter`), slow and simple.
@@ -270,8 +271,7 @@ class GraphEvaluator:
 
         The compiled back-end computes all steps at once (:mod:`bagel.codegen_sequence`;
         graphs with extern nodes are stepped), giving every instance exactly the numbers of
-        a single-instance evaluator's steps, whatever its batch. (A batched :meth:`step`
-        uses numpy's own sin, tan, exp, ..., which may differ from the C library's by an ulp.)
+        a single-instance evaluator's steps, whatever its batch.
 
         Parameters
         ----------

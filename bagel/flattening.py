@@ -20,7 +20,11 @@ contiguously at its node's place):
   order, which also keeps every merge's summation order), so nodes first appear in the
   relation list in that order, and c_bagel's sweep sort then emits them in that order;
 * a hidden node with no same-step input would not appear early enough (or at all), so it
-  gets an edge to one extra PIPE node, ``__flatten_order__``, whose output is unused.
+  gets an edge to one extra PIPE node, ``__flatten_order__``, whose output is unused;
+* a node that is never evaluated (:func:`bagel.order.unevaluated_nodes`), and everything
+  inside a SUBGRAPH node that is never evaluated, is copied with all its edges marked
+  ``ignore_for_sort: 1``, so it stays outside every relation and is not evaluated in the
+  flat graph either (its outputs stay 0).
 
 The result is a graph file c_bagel runs with the same numbers.
 """
@@ -29,7 +33,7 @@ from __future__ import annotations
 
 from .errors import BagelError
 from .model import Edge, Graph, InputPort, Node, OutputPort
-from .order import step_order
+from .order import step_order, unevaluated_nodes
 from .parameters import _declarations, iter_slots
 
 __all__ = ["flatten_graph", "flatten_with_names", "ORDER_NODE_NAME"]
@@ -51,6 +55,7 @@ class _Flattener:
         self.edges: list[tuple[Edge, bool, tuple, int]] = []
         # (path, node id) -> flat node id, for copied nodes
         self.copies: dict[tuple, int] = {}
+        self.dead: set[int] = set()  # flat ids of nodes that are never evaluated
 
     def new_id(self) -> int:
         self.next_id += 1
@@ -69,25 +74,37 @@ class _Flattener:
             self.source[(path, node.id, j)] = (flat.id, j)
         return flat
 
-    def pipe(self, name: str, port: InputPort, out_name: str) -> Node:
+    def pipe(self, name: str, port: InputPort, out_name: str, dead: bool) -> Node:
         p = InputPort(port.name, port.merge, port.bias, port.default, dict(port.extra))
         node = Node(self.new_id(), "PIPE", name, [p], [OutputPort(out_name)])
         self.nodes.append(node)
+        if dead:
+            self.dead.add(node.id)
         return node
 
-    def expand(self, graph: Graph, path: tuple, prefix: str, top: bool) -> None:
+    def expand(self, graph: Graph, path: tuple, prefix: str, top: bool,
+               evaluated: bool = True) -> None:
+        """Expand one level; ``evaluated`` is False inside a SUBGRAPH node never evaluated."""
         order = step_order(graph, warn=False)
         position = {n.id: i for i, n in enumerate(order)}
+        dead_ids = {n.id for n in unevaluated_nodes(graph)} if evaluated else \
+            {n.id for n in graph.nodes}
+        if evaluated:
+            order = order + [n for n in graph.nodes if n.id in dead_ids]
+        else:
+            order = graph.nodes
         for node in order:
+            dead = node.id in dead_ids
             if node.type == "SUBGRAPH":
                 child = node.subgraph
                 sub_path, sub_prefix = (*path, node.name), f"{prefix}{node.name}/"
                 for k, cin in enumerate(child.input_nodes):  # type: ignore[union-attr]
                     out_name = cin.outputs[0].name if cin.outputs else "out1"
-                    pin = self.pipe(sub_prefix + cin.name, node.inputs[k], out_name)
+                    pin = self.pipe(sub_prefix + cin.name, node.inputs[k], out_name, dead)
                     self.sink[(path, node.id, k)] = (pin.id, 0)
                     self.source[(sub_path, cin.id, 0)] = (pin.id, 0)
-                self.expand(child, sub_path, sub_prefix, top=False)  # type: ignore[arg-type]
+                self.expand(child, sub_path, sub_prefix, top=False,  # type: ignore[arg-type]
+                            evaluated=not dead)
                 for j, cout in enumerate(child.output_nodes):  # type: ignore[union-attr]
                     self.source[(path, node.id, j)] = self.source[(sub_path, cout.id, 0)]
             elif node.type == "INPUT":
@@ -95,13 +112,17 @@ class _Flattener:
                     self.add_copy(node, path, prefix, keep_id=True)
             elif node.type == "OUTPUT" and not top:
                 out_name = node.outputs[0].name if node.outputs else "out1"
-                pout = self.pipe(prefix + node.name, node.inputs[0], out_name)
+                pout = self.pipe(prefix + node.name, node.inputs[0], out_name, dead)
                 self.sink[(path, node.id, 0)] = (pout.id, 0)
                 self.source[(path, node.id, 0)] = (pout.id, 0)
             else:
-                self.add_copy(node, path, prefix, keep_id=top)
+                flat = self.add_copy(node, path, prefix, keep_id=top)
+                if dead:
+                    self.dead.add(flat.id)
         for k, e in enumerate(graph.edges):
-            delay = position[e.to_id] <= position[e.from_id]
+            # edges touching a node never evaluated are ignored in the flat graph (below)
+            delay = (e.to_id in position and e.from_id in position
+                     and position[e.to_id] <= position[e.from_id])
             self.edges.append((e, delay, path, k))
 
     def build(self) -> tuple[Graph, dict[tuple, int]]:
@@ -117,8 +138,9 @@ class _Flattener:
             src = self.source[(path, e.from_id, e.from_output)]
             dst = self.sink[(path, e.to_id, e.to_input)]
             self_loop = src[0] == dst[0]
-            flat = Edge(src[0], src[1], dst[0], dst[1], e.weight,
-                        e.ignore_for_sort if self_loop else delay, dict(e.extra))
+            ignore = e.ignore_for_sort if self_loop else (
+                delay or src[0] in self.dead or dst[0] in self.dead)
+            flat = Edge(src[0], src[1], dst[0], dst[1], e.weight, ignore, dict(e.extra))
             by_sink.setdefault(dst[0], []).append((flat, path, k))
         hidden = [n for n in self.nodes if n.type not in ("INPUT", "OUTPUT")]
         outputs = [n for n in self.nodes if n.type == "OUTPUT"]
@@ -146,7 +168,7 @@ class _Flattener:
         def emit(node: Node) -> None:
             incoming = by_sink.get(node.id, [])
             forward = [f for f, _, _ in incoming if not f.ignore_for_sort and f.from_id != f.to_id]
-            if node.type != "OUTPUT":
+            if node.type != "OUTPUT" and node.id not in self.dead:
                 if not forward:
                     # nothing would put the node into the relation list at its place
                     if not node.outputs:

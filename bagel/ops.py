@@ -1,33 +1,35 @@
-"""The node functions and merges with IEEE semantics, as numpy operations.
+"""The node functions and merges with IEEE semantics, on arrays.
 
 These are the reference definitions (DESIGN.md section 3) used by the interpreter; the
 compiled back-ends generate code that computes exactly the same operations in the same
 order. Values are float64 arrays of shape (n,) (one entry per instance); parameters may be
 floats or arrays of the same shape. No NaN guarding: callers run them under
-``np.errstate(all="ignore")``.
+``np.errstate(all="ignore")``. Transcendental functions and the median are those of
+:mod:`bagel.libm` (the C library's, c_bagel's selection), so the numbers are c_bagel's.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from .libm import VECTOR, median_columns
 from .nodetypes import EPSILON, SIGMOID_SLOPE
 
-__all__ = ["merge", "apply_function", "UNARY_NUMPY", "BINARY_NUMPY"]
+__all__ = ["merge", "apply_function", "UNARY", "BINARY"]
 
-#: One-input node types and their numpy function (PIPE, DIVIDE, FSIGMOID handled apart).
-UNARY_NUMPY = {
-    "SIN": np.sin,
-    "COS": np.cos,
-    "TAN": np.tan,
-    "ASIN": np.arcsin,
-    "ACOS": np.arccos,
-    "TANH": np.tanh,
+#: One-input node types and their function (PIPE, DIVIDE, FSIGMOID handled apart).
+UNARY = {
+    "SIN": VECTOR["SIN"],
+    "COS": VECTOR["COS"],
+    "TAN": VECTOR["TAN"],
+    "ASIN": VECTOR["ASIN"],
+    "ACOS": VECTOR["ACOS"],
+    "TANH": VECTOR["TANH"],
     "ABS": np.fabs,
     "SQRT": np.sqrt,
 }
-#: Two-input node types and their numpy function.
-BINARY_NUMPY = {"ATAN2": np.arctan2, "POW": np.power, "MOD": np.fmod}
+#: Two-input node types and their function (``float_power`` runs the C library's pow).
+BINARY = {"ATAN2": VECTOR["ATAN2"], "POW": np.float_power, "MOD": np.fmod}
 
 
 def merge(kind: str, bias, default, values: list, weights: list) -> np.ndarray:
@@ -82,8 +84,8 @@ def merge(kind: str, bias, default, values: list, weights: list) -> np.ndarray:
     if kind == "MEDIAN":
         if not es:
             return default + bias
-        stacked = np.stack(np.broadcast_arrays(*es))
-        return np.median(stacked, axis=0) + bias
+        stacked = np.stack(np.broadcast_arrays(*(np.asarray(e, dtype=float) for e in es)))
+        return median_columns(stacked) + bias
     if kind == "MEAN":
         if not es:
             return (0.0 + default) / 1.0 + bias
@@ -120,11 +122,11 @@ def apply_function(kind: str, args: list[np.ndarray]) -> np.ndarray:
     if kind == "DIVIDE":
         return 1.0 / args[0]
     if kind == "FSIGMOID":
-        return 1.0 / (1.0 + np.exp(-(SIGMOID_SLOPE * args[0])))
-    if kind in UNARY_NUMPY:
-        return UNARY_NUMPY[kind](args[0])
-    if kind in BINARY_NUMPY:
-        return BINARY_NUMPY[kind](args[0], args[1])
+        return 1.0 / (1.0 + VECTOR["EXP"](-(SIGMOID_SLOPE * args[0])))
+    if kind in UNARY:
+        return UNARY[kind](args[0])
+    if kind in BINARY:
+        return BINARY[kind](args[0], args[1])
     if kind == ">0":
         return np.where(args[0] > 0.0, args[1], args[2])
     if kind == "==0":

@@ -17,9 +17,10 @@ The step then evaluates the INPUT nodes (file order), the hidden nodes in this o
 OUTPUT nodes (file order). Nodes reading an edge whose source runs later in the step (or is
 the node itself) see the previous step's value: such edges are *delays*.
 
-Where c_bagel is silent we are strict: a hidden node that is in no relation (connected only
-through ignored edges or self-loops, or not at all) is still evaluated, after the sorted
-nodes in file order; c_bagel would skip it, so a warning names it if it has edges.
+A hidden node that is in no relation (connected only through ignored edges or self-loops, or
+not at all) is never evaluated, as in c_bagel: its outputs keep their initial value 0 (after
+a reset too), and the edges leaving it carry 0. A warning names such a node if it has edges,
+since that is rarely meant (:func:`unevaluated_nodes` lists them).
 """
 
 from __future__ import annotations
@@ -29,7 +30,8 @@ import warnings
 from .errors import BagelError, BagelWarning
 from .model import Graph, Node
 
-__all__ = ["sorted_relation_ids", "evaluation_order", "step_order", "delay_edges"]
+__all__ = ["sorted_relation_ids", "evaluation_order", "step_order", "delay_edges",
+           "unevaluated_nodes"]
 
 
 def sorted_relation_ids(graph: Graph) -> tuple[list[int], set[int]]:
@@ -130,29 +132,43 @@ def evaluation_order(graph: Graph, warn: bool = True) -> list[Node]:
     graph : Graph
         A valid graph.
     warn : bool
-        Warn (BagelWarning) about connected hidden nodes that c_bagel would not evaluate.
+        Warn (BagelWarning) about hidden nodes with edges that are never evaluated
+        (:func:`unevaluated_nodes`).
 
     Returns
     -------
     nodes : list of Node
-        c_bagel's sorted order, then the nodes in no relation in file order.
+        c_bagel's sorted order; hidden nodes in no relation are left out.
     """
     nodes = graph.node_map()
     ids, _ = sorted_relation_ids(graph)
-    in_relation = set(ids)
     order = [nodes[i] for i in ids if nodes[i].type not in ("INPUT", "OUTPUT")]
-    unsorted = [n for n in graph.nodes if n.type not in ("INPUT", "OUTPUT")
-                and n.id not in in_relation]
-    if warn and unsorted:
+    if warn:
         touched = {e.from_id for e in graph.edges} | {e.to_id for e in graph.edges}
-        for n in unsorted:
+        for n in unevaluated_nodes(graph, ids):
             if n.id in touched:
                 where = f"{n.location}: " if n.location else ""
                 warnings.warn(
                     f"{where}{n.describe()} is connected only through ignored edges or "
-                    "self-loops; it is evaluated after the sorted nodes (c_bagel would skip it)",
+                    "self-loops, so it is never evaluated (as in c_bagel) and its outputs stay 0",
                     BagelWarning, stacklevel=3)
-    return order + unsorted
+    return order
+
+
+def unevaluated_nodes(graph: Graph, sorted_ids: list[int] | None = None) -> list[Node]:
+    """Hidden nodes that a step never evaluates (they take part in no relation), file order.
+
+    Parameters
+    ----------
+    graph : Graph
+        A valid graph.
+    sorted_ids : list of int, optional
+        :func:`sorted_relation_ids` of ``graph``, if the caller has them.
+    """
+    ids = sorted_relation_ids(graph)[0] if sorted_ids is None else sorted_ids
+    in_relation = set(ids)
+    return [n for n in graph.nodes
+            if n.type not in ("INPUT", "OUTPUT") and n.id not in in_relation]
 
 
 def step_order(graph: Graph, warn: bool = True) -> list[Node]:
@@ -166,8 +182,9 @@ def delay_edges(graph: Graph) -> list[int]:
     An edge is a delay when its sink is evaluated before its source within a step, or when it
     is a self-loop: it then delivers the value its source produced in the previous step (0
     after a reset). These are the DFS back edges, the self-loops, and the ignored edges whose
-    ends happen to be evaluated in that order. Only this graph level is considered (a
-    sub-graph has its own delays).
+    ends happen to be evaluated in that order. Edges from or to a node that is never
+    evaluated (:func:`unevaluated_nodes`) carry nothing and are not listed. Only this graph
+    level is considered (a sub-graph has its own delays).
 
     Parameters
     ----------
@@ -180,4 +197,6 @@ def delay_edges(graph: Graph) -> list[int]:
         Increasing edge indices.
     """
     position = {n.id: i for i, n in enumerate(step_order(graph, warn=False))}
-    return [k for k, e in enumerate(graph.edges) if position[e.to_id] <= position[e.from_id]]
+    return [k for k, e in enumerate(graph.edges)
+            if e.to_id in position and e.from_id in position
+            and position[e.to_id] <= position[e.from_id]]

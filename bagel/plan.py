@@ -6,7 +6,9 @@ slots. Operations are listed in the exact order of a step (INPUT nodes, hidden n
 c_bagel's order, OUTPUT nodes; a SUBGRAPH node expands in place into one PIPE operation per
 child input, carrying the SUBGRAPH port's merge, the child's own operations, and one PIPE
 operation per child OUTPUT node). A slot read before it is written in a step holds the
-previous step's value: that is how delays appear in a plan.
+previous step's value: that is how delays appear in a plan. A node that is never evaluated
+(:func:`bagel.order.unevaluated_nodes`) has one ``ZERO`` operation per output slot instead,
+placed first: its outputs stay 0, as in c_bagel.
 
 Numbers are referenced by their index into the parameter table (full
 :class:`bagel.ParameterView` order), never copied, so parameters can change after compiling.
@@ -18,7 +20,7 @@ from dataclasses import dataclass, field
 
 from .externs import lookup_extern
 from .model import Graph
-from .order import step_order
+from .order import step_order, unevaluated_nodes
 from .parameters import iter_slots
 
 __all__ = ["PortPlan", "OpPlan", "Plan", "build_plan"]
@@ -49,7 +51,8 @@ class PortPlan:
 
 @dataclass
 class OpPlan:
-    """One operation: ``kind`` is a node type (``PIPE`` for expanded sub-graph ports)."""
+    """One operation: ``kind`` is a node type (``PIPE`` for expanded sub-graph ports,
+    ``ZERO`` for an output of a node that is never evaluated: no ports, value 0)."""
 
     kind: str
     ports: list[PortPlan]
@@ -118,6 +121,7 @@ class _Builder:
         self.index = {slot.key: i for i, (slot, _) in enumerate(iter_slots(graph))}
         self.n_slots = 0
         self.ops: list[OpPlan] = []
+        self.zeros: list[OpPlan] = []  # outputs of nodes never evaluated
 
     def new_slot(self) -> int:
         self.n_slots += 1
@@ -157,6 +161,9 @@ class _Builder:
         return plan
 
     def emit(self, level: _Level, top: bool) -> None:
+        for node in unevaluated_nodes(level.graph):
+            for j in range(len(node.outputs)):
+                self.zeros.append(OpPlan("ZERO", [], [level.slots[(node.id, j)]]))
         k_in = 0
         for node in step_order(level.graph):
             if node.type == "INPUT":
@@ -194,4 +201,4 @@ def build_plan(graph: Graph) -> Plan:
         level.slots[(node.id, 0)] = s = b.new_slot()
         outputs.append(s)
     b.emit(level, top=True)
-    return Plan(b.ops, b.n_slots, outputs, len(graph.input_nodes), len(b.index))
+    return Plan(b.zeros + b.ops, b.n_slots, outputs, len(graph.input_nodes), len(b.index))

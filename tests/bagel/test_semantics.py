@@ -217,12 +217,12 @@ nodes:
 - {id: 4, type: PIPE, name: C}
 - {id: 5, type: OUTPUT, name: y}
 edges:
-- {fromNodeId: 1, toNodeId: 2}
-- {fromNodeId: 2, toNodeId: 3}
-- {fromNodeId: 2, toNodeId: 4}
-- {fromNodeId: 3, toNodeId: 4}
-- {fromNodeId: 4, toNodeId: 3}
-- {fromNodeId: 3, toNodeId: 5}
+- {fromNodeId: 1, toNodeId: 2, weight: 1}
+- {fromNodeId: 2, toNodeId: 3, weight: 1}
+- {fromNodeId: 2, toNodeId: 4, weight: 1}
+- {fromNodeId: 3, toNodeId: 4, weight: 1}
+- {fromNodeId: 4, toNodeId: 3, weight: 1}
+- {fromNodeId: 3, toNodeId: 5, weight: 1}
 """)
     assert bagel.delay_edges(g) == [3]
     assert [n.name for n in bagel.evaluation_order(g)] == ["A", "C", "B"]
@@ -238,33 +238,37 @@ nodes:
 - {id: 3, type: PIPE, name: late}
 - {id: 4, type: OUTPUT, name: y}
 edges:
-- {fromNodeId: 1, toNodeId: 2}
-- {fromNodeId: 2, toNodeId: 2}
-- {fromNodeId: 3, toNodeId: 2, ignore_for_sort: 1}
-- {fromNodeId: 2, toNodeId: 3}
-- {fromNodeId: 3, toNodeId: 4}
+- {fromNodeId: 1, toNodeId: 2, weight: 1}
+- {fromNodeId: 2, toNodeId: 2, weight: 1}
+- {fromNodeId: 3, toNodeId: 2, ignore_for_sort: 1, weight: 1}
+- {fromNodeId: 2, toNodeId: 3, weight: 1}
+- {fromNodeId: 3, toNodeId: 4, weight: 1}
 """)
     assert bagel.delay_edges(g) == [1, 2]
     # acc = x + acc' + late'; late = acc
     assert evaluate(g, [1.0], steps=3) == [[1.0], [3.0], [7.0]]
 
 
-def test_node_connected_only_by_ignored_edges_is_evaluated_with_warning():
+def test_node_connected_only_by_ignored_edges_is_never_evaluated():
+    # c_bagel evaluates only the nodes of its sorted relation list: 'lonely' (bias 2) is in
+    # none, so its output stays 0 and y = x + 0 (measured with c_bagel: 1, 1, 1)
     text = """\
 nodes:
 - {id: 1, type: INPUT, name: x}
-- {id: 2, type: PIPE, name: lonely, inputs: [{name: in1, bias: 2.0}]}
+- {id: 2, type: PIPE, name: lonely, inputs: [{name: in1, type: SUM, bias: 2.0, default: 0}]}
 - {id: 3, type: OUTPUT, name: y}
 edges:
-- {fromNodeId: 1, toNodeId: 3}
-- {fromNodeId: 2, toNodeId: 3, ignore_for_sort: 1}
+- {fromNodeId: 1, toNodeId: 3, weight: 1}
+- {fromNodeId: 2, toNodeId: 3, weight: 1, ignore_for_sort: 1}
+- {fromNodeId: 2, toNodeId: 2, weight: 1}
 """
     g = bagel.Graph.from_yaml_string(text)
-    with pytest.warns(bagel.BagelWarning, match=r"node 'lonely' .*c_bagel would skip it"):
+    with pytest.warns(bagel.BagelWarning, match=r"node 'lonely' .*never evaluated"):
         order = bagel.evaluation_order(g)
-    assert [n.name for n in order] == ["lonely"]
+    assert order == [] and [n.name for n in bagel.unevaluated_nodes(g)] == ["lonely"]
+    assert bagel.delay_edges(g) == []  # its edges carry nothing
     with pytest.warns(bagel.BagelWarning):
-        assert evaluate(g, [1.0]) == [[3.0]]
+        assert evaluate(g, [1.0], steps=3) == [[1.0], [1.0], [1.0]]
 
 
 def test_subgraph_path_runs_within_the_parent_step():
