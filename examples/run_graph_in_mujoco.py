@@ -40,7 +40,7 @@ def torso_angles(quat: np.ndarray) -> tuple[float, float, float]:
 def main(argv: list[str] | None = None) -> dict:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--graph", default=str(ROOT / "graphs" / "easy4_cpg.yml"))
-    parser.add_argument("--model", default=str(ROOT / "robots" / "scene.xml"),
+    parser.add_argument("--model", default=str(ROOT / "robots" / "easy4" / "scene.xml"),
                         help="MJCF scene with the robot and a floor")
     parser.add_argument("--seconds", type=float, default=10.0)
     args = parser.parse_args(argv)

@@ -7,9 +7,9 @@ MaxTime                30000            episode length in ms of simulated time
 EvaluationCountdown    1000             ms at the start that are not scored
 FeetNodeNames          fl/fr/rl/rr      names of the foot geoms (``{leg}_foot``); entries
                        ``_foot``        may be strings or ``{name: ...}`` as in Listing 2
-RobotScene             easy4.xml        robot MJCF file (its ``<option>`` is kept, except
+RobotScene             easy4/easy4.xml  robot MJCF file (its ``<option>`` is kept, except
                                         the timestep, which ``PhysicsTimestep`` sets)
-GroundScene            ground.xml       ground MJCF attached to the robot's world; ``null``
+GroundScene            easy4/ground.xml ground MJCF attached to the robot's world; ``null``
                                         when RobotScene already contains the ground
 EvaluationNodeName     torso            body whose pose and velocity are scored; the name
                                         of its free joint (``root`` in Listing 2) also works
@@ -92,8 +92,8 @@ class EnvConfig:
     max_time_ms: float = 30000.0
     countdown_ms: float = 1000.0
     feet: tuple[str, ...] = _DEFAULT_FEET
-    robot_scene: str = "easy4.xml"
-    ground_scene: str | None = "ground.xml"
+    robot_scene: str = "easy4/easy4.xml"
+    ground_scene: str | None = "easy4/ground.xml"
     evaluation_body: str = "torso"
     foot_pos_z: float | None = None
     control_period_ms: float = 10.0
@@ -328,14 +328,16 @@ def resolve_scene_path(name: str, config: EnvConfig, key: str) -> Path:
     """Find the MJCF file ``name`` of configuration key ``key``.
 
     Looks at an absolute path, then next to the configuration file, then in the
-    current folder, then in the shipped robots folder.
+    current folder, then among the shipped robots (a name relative to ``robots/``, such
+    as ``easy4/easy4.xml``, or a former flat name such as ``easy4.xml``, see
+    ``bolero_data.LEGACY_ROBOT_FILES``).
 
     Raises
     ------
     EnvConfigError
         If the file is not found (naming the key and the folders searched).
     """
-    from bolero_data import robots_dir
+    from bolero_data import LEGACY_ROBOT_FILES, robots_dir, shipped_robot_file, shipped_robot_files
 
     candidate = Path(name).expanduser()
     tried = []
@@ -345,11 +347,11 @@ def resolve_scene_path(name: str, config: EnvConfig, key: str) -> Path:
         if config.base_dir:
             tried.append(Path(config.base_dir) / candidate)
         tried.append(Path.cwd() / candidate)
-        tried.append(robots_dir() / candidate)
+        tried.append(shipped_robot_file(candidate) or robots_dir() / candidate)
     for path in tried:
         if path.is_file():
             return path.resolve()
-    shipped = sorted(p.name for p in robots_dir().glob("*.xml"))
+    shipped = shipped_robot_files() + sorted(LEGACY_ROBOT_FILES)
     raise EnvConfigError(f"{key}: robot file {name!r} not found (looked in "
                          f"{', '.join(str(p.parent) for p in tried)})"
-                         f"{did_you_mean(candidate.name, shipped)}")
+                         f"{did_you_mean(candidate.as_posix(), shipped)}")

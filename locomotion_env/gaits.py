@@ -3,7 +3,7 @@
 The leg joints follow sines; diagonal legs (fl+rr, fr+rl) move together. Hip pitch
 swings the leg forward and back; the knee bends while the leg swings forward (its
 hip pitch speed is positive), lifting the foot. The amplitudes ramp up over the first
-``ramp`` seconds. Sign conventions of the joints: ``robots/README.md``.
+``ramp`` seconds. Sign conventions of the joints: ``robots/easy4/README.md``.
 """
 
 from __future__ import annotations

@@ -29,7 +29,7 @@ __all__ = [
     "default_spec",
 ]
 
-#: Leg and joint names of the EASY4-like robot (robots/easy4.xml), in actuator order.
+#: Leg and joint names of the EASY4-like robot (robots/easy4/easy4.xml), in actuator order.
 EASY4_LEGS = ("fl", "fr", "rl", "rr")
 EASY4_JOINTS = ("hip_yaw", "hip_roll", "hip_pitch", "knee")
 

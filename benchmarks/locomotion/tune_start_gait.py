@@ -63,7 +63,7 @@ from bagel.cpg import controller_graph, reference
 from bagel.cpg.easy4 import easy4_spec
 from bagel.cpg.spec import BOUNDS, EASY4_LEGS, CPGSpec, JointSpec, KernelSpec, LegSpec, trot_offsets
 
-UPPER_LEG, LOWER_LEG = 0.15, 0.20  # m, hip to knee and knee to foot centre (robots/README.md)
+UPPER_LEG, LOWER_LEG = 0.15, 0.20  # m, hip to knee and knee to foot centre (robots/easy4/README.md)
 PSI = np.arange(200) / 200.0  # local phase grid for the fits
 
 #: stage 1: (name, lower, upper, start)
@@ -93,7 +93,7 @@ def foot_path(psi: np.ndarray, stride: float, depth: float, x0: float,
 
 
 def leg_ik(x: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Hip pitch and knee angles (rad, robots/README.md signs) that put the foot at (x, z)."""
+    """Hip pitch and knee angles (rad, robots/easy4/README.md signs) that put the foot at (x, z)."""
     c = (x * x + z * z - UPPER_LEG ** 2 - LOWER_LEG ** 2) / (2 * UPPER_LEG * LOWER_LEG)
     knee = np.arccos(np.clip(c, -1.0, 1.0))
     pitch = np.arctan2(x, z) + np.arctan2(LOWER_LEG * np.sin(knee),

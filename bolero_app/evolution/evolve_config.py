@@ -116,8 +116,9 @@ class EvolveConfig:
 
 
 def _env_mapping(env: Any) -> dict[str, Any]:
-    """CamelCase keys of an EnvConfig, scene files absolute unless they are shipped ones."""
-    from bolero_data import robots_dir
+    """CamelCase keys of an EnvConfig; a scene file by its shipped name (``easy4/easy4.xml``,
+    also for a former name such as ``easy4.xml``), any other by its absolute path."""
+    from bolero_data import shipped_robot_name
     from locomotion_env.config import resolve_scene_path
 
     out = env.to_mapping()
@@ -125,8 +126,7 @@ def _env_mapping(env: Any) -> dict[str, Any]:
         if name is None:
             continue
         path = resolve_scene_path(name, env, key)
-        if path.parent != robots_dir().resolve() or path.name != Path(name).name:
-            out[key] = str(path)
+        out[key] = shipped_robot_name(path) or str(path)
     return out
 
 

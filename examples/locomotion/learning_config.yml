@@ -6,7 +6,8 @@
 #
 # Listing 2's MARS names map to MuJoCo ones (docs/environments.md): the foot spheres
 # Sphere.012-015 are the geoms fl_foot, fr_foot, rl_foot, rr_foot, the scored node `root` is the
-# torso's free joint, the SMURF robot and plane scene are robots/easy4.xml and robots/ground.xml.
+# torso's free joint, the SMURF robot and plane scene are robots/easy4/easy4.xml and
+# robots/easy4/ground.xml.
 # BagelGraphFitness (a fitness written as a BAGEL graph) has no counterpart: the environment
 # computes the paper's fitness, equations 1 to 3, itself.
 BehaviorSearch:
@@ -23,8 +24,8 @@ Environment:
     - name: rr_foot
   ContactSensorID: 1                   # MARS detail, accepted and ignored
   SupportNodeName: root                # MARS detail, accepted and ignored
-  RobotScene: easy4.xml
-  GroundScene: ground.xml
+  RobotScene: easy4/easy4.xml
+  GroundScene: easy4/ground.xml
   FootPosZ: null                       # null: feet touch by MuJoCo contact (Listing 2: 0.07 in MARS)
   EvaluationNodeName: root             # the torso's free joint
 Controller:

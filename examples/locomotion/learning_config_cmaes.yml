@@ -20,8 +20,8 @@ Environment:
     - name: fr_foot
     - name: rl_foot
     - name: rr_foot
-  RobotScene: easy4.xml
-  GroundScene: ground.xml
+  RobotScene: easy4/easy4.xml
+  GroundScene: easy4/ground.xml
   FootPosZ: null
   EvaluationNodeName: root
 Controller:

@@ -1,7 +1,10 @@
 <!-- A small 8-joint quadruped (hip pitch and knee per leg), written for pybolero's tests to show
      that the locomotion environment works for robots other than EASY4: other body, joint, actuator
      and foot names, MuJoCo position actuators instead of DC motors. Requires MuJoCo 4.0.1 or newer.
-     Units: m, kg, s, rad. Faces +x, left is +y. -->
+     Units: m, kg, s, rad. Faces +x, left is +y. Torso `base` (free joint `base_free`, 1.5 kg), legs
+     FL, FR, HL, HR with {leg}_hip and {leg}_knee (axis +y, range +-2 rad), toes {leg}_toe (spheres,
+     r 0.02 m), position actuators (kp 15, 3 Nm). No sensors of its own: the environment adds the
+     ones it needs. A test robot, kept with the tests' data (not shipped). -->
 <mujoco model="quad8">
   <compiler angle="radian" autolimits="true"/>
   <option timestep="0.002" integrator="implicitfast">

@@ -8,8 +8,11 @@ import numpy as np
 
 import locomotion_env as le
 
-ROBOTS = Path(__file__).resolve().parents[2] / "robots"
-GRAPHS = Path(__file__).resolve().parents[2] / "graphs"
+ROOT = Path(__file__).resolve().parents[2]
+ROBOTS = ROOT / "robots"  # one folder per robot
+EASY4 = ROBOTS / "easy4"  # easy4.xml, ground.xml, scene.xml
+TEST_DATA = ROOT / "tests" / "data"  # quad8.xml, a test robot
+GRAPHS = ROOT / "graphs"
 
 
 def constant(robot: le.RobotModel, **targets: float) -> le.OpenLoop:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from loco_helpers import ROBOTS
+from loco_helpers import EASY4
 
 import locomotion_env as le
 from bolero_core import registry
@@ -38,10 +38,10 @@ def test_config_errors_name_the_key(values, match):
 def test_config_file_errors_name_file_line_and_key(tmp_path):
     path = tmp_path / "env.yml"
     path.write_text("MaxTime: 3000\nEvaluationCountdown: 500\nFootPosZZ: 0.07\n")
-    with pytest.raises(EnvConfigError, match=r"env\.yml, line 3: unknown environment key 'FootPosZZ'"):
+    with pytest.raises(EnvConfigError, match=r"env\.yml:3: unknown environment key 'FootPosZZ'"):
         le.load_env_config(path)
     path.write_text("MaxTime: [1\n")
-    with pytest.raises(EnvConfigError, match=r"env\.yml, line 2: invalid YAML"):
+    with pytest.raises(EnvConfigError, match=r"env\.yml:2: YAML syntax error"):
         le.load_env_config(path)
 
 
@@ -59,7 +59,7 @@ def test_listing_2_style_file_loads(tmp_path):
         "    - name: rr_foot\n"
         "  ContactSensorID: 1\n"
         "  SupportNodeName: root\n"
-        "  RobotScene: easy4.xml\n"
+        "  RobotScene: easy4.xml\n"  # the former flat names still resolve
         "  GroundScene: ground.xml\n"
         "  FootPosZ: 0.07\n"
         "  EvaluationNodeName: root\n")
@@ -75,7 +75,7 @@ def test_missing_robot_file_names_the_key():
 
 
 def test_malformed_robot_file_gives_file_and_line(tmp_path):
-    text = (ROBOTS / "easy4.xml").read_text().splitlines()
+    text = (EASY4 / "easy4.xml").read_text().splitlines()
     line = next(i for i, t in enumerate(text) if '<geom name="torso_front"' in t)
     text[line] = text[line].replace("<geom ", "<geom bogus=\"1\" ")
     bad = tmp_path / "bad.xml"
@@ -169,7 +169,7 @@ def test_config_runner_builds_the_environment_from_listing_2(tmp_path):
     from bolero_core import config as runner_config
 
     robot = tmp_path / "my_robot.xml"
-    robot.write_text((ROBOTS / "easy4.xml").read_text())
+    robot.write_text((EASY4 / "easy4.xml").read_text())
     path = tmp_path / "run.yml"
     path.write_text("Environment:\n"
                     "  type: locomotion_environment\n"

@@ -1,11 +1,12 @@
-"""The EASY4-like MJCF: facts of DESIGN.md section 5, standing, servo limits, every scene steps."""
+"""The EASY4-like MJCF: facts of DESIGN.md section 5, standing, servo limits (every scene steps:
+test_robots.py)."""
 
 from __future__ import annotations
 
 import mujoco
 import numpy as np
 import pytest
-from loco_helpers import ROBOTS, constant
+from loco_helpers import EASY4, constant
 
 import locomotion_env as le
 
@@ -17,7 +18,7 @@ MAX_TORQUE = 5.0  # Nm
 
 @pytest.fixture(scope="module")
 def model() -> mujoco.MjModel:
-    return mujoco.MjModel.from_xml_path(str(ROBOTS / "scene.xml"))
+    return mujoco.MjModel.from_xml_path(str(EASY4 / "scene.xml"))
 
 
 def _home(model) -> mujoco.MjData:
@@ -25,18 +26,6 @@ def _home(model) -> mujoco.MjData:
     mujoco.mj_resetDataKeyframe(model, data, model.key("home").id)
     mujoco.mj_forward(model, data)
     return data
-
-
-@pytest.mark.parametrize("path", sorted(ROBOTS.glob("*.xml")), ids=lambda p: p.name)
-def test_every_scene_steps_without_warnings(path):
-    m = mujoco.MjModel.from_xml_path(str(path))
-    d = mujoco.MjData(m)
-    key = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_KEY, "home")
-    if key >= 0:
-        mujoco.mj_resetDataKeyframe(m, d, key)
-    mujoco.mj_step(m, d, 500)
-    assert [w.number for w in d.warning] == [0] * len(d.warning), path.name
-    assert np.isfinite(d.qpos).all() and np.isfinite(d.qvel).all()
 
 
 def test_names_and_order(model):
@@ -105,7 +94,7 @@ def test_stands_for_5_s_under_a_zero_command():
 
 
 def _welded_leg_model() -> mujoco.MjModel:
-    spec = mujoco.MjSpec.from_file(str(ROBOTS / "easy4.xml"))
+    spec = mujoco.MjSpec.from_file(str(EASY4 / "easy4.xml"))
     torso = spec.body("torso")
     spec.delete(spec.joint("root"))
     torso.pos = [0, 0, 1.0]  # hanging in the air: the legs swing freely

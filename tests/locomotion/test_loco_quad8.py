@@ -4,10 +4,11 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from loco_helpers import TEST_DATA
 
 import locomotion_env as le
 
-QUAD8 = {"RobotScene": "quad8.xml", "FeetNodeNames": ["FL_toe", "FR_toe", "HL_toe", "HR_toe"],
+QUAD8 = {"RobotScene": str(TEST_DATA / "quad8.xml"), "FeetNodeNames": ["FL_toe", "FR_toe", "HL_toe", "HR_toe"],
          "EvaluationNodeName": "base", "MaxTime": 3000}
 
 
