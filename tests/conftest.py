@@ -10,7 +10,9 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 os.environ.setdefault("MUJOCO_GL", "egl")
 
+from collections.abc import Callable  # noqa: E402
 from pathlib import Path  # noqa: E402
+from typing import Any, NamedTuple  # noqa: E402
 
 import pytest  # noqa: E402
 
@@ -54,3 +56,35 @@ def system_tool():
         pytest.skip(message)
 
     return find
+
+
+class CliResult(NamedTuple):
+    """What one ``bolero`` command did: exit status, stdout and stderr."""
+
+    code: int
+    out: str
+    err: str
+
+
+@pytest.fixture
+def cli(capsys) -> Callable[..., CliResult]:
+    """Run ``bolero ARGS`` in this process through ``main()``, as the console script does.
+
+    Call it with the command's arguments (paths and numbers are turned into strings); it
+    returns a :class:`CliResult` (``code, out, err = cli("graph", "info", path)``). Output
+    printed before the call is not part of the result.
+    """
+    from bolero_app.cli import main
+
+    def run(*args: Any) -> CliResult:
+        capsys.readouterr()
+        try:
+            main([str(a) for a in args])
+        except SystemExit as exc:
+            code = exc.code
+        else:
+            code = 0
+        captured = capsys.readouterr()
+        return CliResult(0 if code is None else int(code), captured.out, captured.err)
+
+    return run

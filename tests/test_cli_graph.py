@@ -13,21 +13,11 @@ import numpy as np
 import pytest
 
 import bagel
-from bolero_app.cli import main
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples" / "graphs"
 ACC = str(EXAMPLES / "accumulator.yml")
 SINE = str(EXAMPLES / "sine_oscillator.yml")
 LEGS = str(EXAMPLES / "two_legs.yml")
-
-
-def run_cli(capsys, *args: str) -> tuple[int, str, str]:
-    """Run ``bolero ARGS``; return (exit status, stdout, stderr)."""
-    with pytest.raises(SystemExit) as info:
-        main([str(a) for a in args])
-    out = capsys.readouterr()
-    code = info.value.code
-    return (0 if code is None else code), out.out, out.err
 
 
 def assert_one_line_error(err: str, *parts: str) -> None:
@@ -47,27 +37,27 @@ def bad_graph(tmp_path) -> Path:
 
 
 # ------------------------------------------------------------------------- validate
-def test_validate_prints_ok_per_file(capsys):
-    code, out, err = run_cli(capsys, "graph", "validate", ACC, SINE, LEGS)
+def test_validate_prints_ok_per_file(cli):
+    code, out, err = cli("graph", "validate", ACC, SINE, LEGS)
     assert code == 0
     assert out.splitlines() == [f"OK {ACC}", f"OK {SINE}", f"OK {LEGS}"]
 
 
-def test_validate_reports_each_bad_file_in_one_line(capsys, bad_graph):
-    code, out, err = run_cli(capsys, "graph", "validate", bad_graph, ACC)
+def test_validate_reports_each_bad_file_in_one_line(cli, bad_graph):
+    code, out, err = cli("graph", "validate", bad_graph, ACC)
     assert code == 2
     assert out.splitlines() == [f"OK {ACC}"]
     assert_one_line_error(err, f"{bad_graph}:3", "node 'y'", "'PIPEE'", "did you mean 'PIPE'")
 
 
-def test_a_bare_name_finds_a_shipped_graph(capsys, tmp_path, monkeypatch):
+def test_a_bare_name_finds_a_shipped_graph(cli, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)  # not in the checkout: only the shipped copy exists
-    code, out, _ = run_cli(capsys, "graph", "validate", "easy4_evolved.yml")
+    code, out, _ = cli("graph", "validate", "easy4_evolved.yml")
     assert code == 0 and out.strip() == "OK easy4_evolved.yml"
 
 
-def test_missing_file_is_a_one_line_error(capsys, tmp_path):
-    code, _, err = run_cli(capsys, "graph", "info", tmp_path / "nope.yml")
+def test_missing_file_is_a_one_line_error(cli, tmp_path):
+    code, _, err = cli("graph", "info", tmp_path / "nope.yml")
     assert code == 2
     assert_one_line_error(err, "nope.yml", "not found")
 
@@ -82,8 +72,8 @@ def test_console_script_gives_exit_2_without_traceback(bad_graph):
 
 
 # ----------------------------------------------------------------------------- info
-def test_info_lists_ports_counts_delays_and_parameters(capsys):
-    code, out, _ = run_cli(capsys, "graph", "info", SINE)
+def test_info_lists_ports_counts_delays_and_parameters(cli):
+    code, out, _ = cli("graph", "info", SINE)
     assert code == 0
     assert "amplitude" in out and "│ y " in out
     assert "│ PIPE" in out and "│ SIN" in out
@@ -94,8 +84,8 @@ def test_info_lists_ports_counts_delays_and_parameters(capsys):
     assert "time step (s)" in out
 
 
-def test_info_shows_sub_graph_instances(capsys):
-    code, out, _ = run_cli(capsys, "graph", "info", LEGS)
+def test_info_shows_sub_graph_instances(cli):
+    code, out, _ = cli("graph", "info", LEGS)
     assert code == 0
     assert "left_osc" in out and "sine_oscillator.yml" in out
     assert "right_osc/clock.in1.bias" in out
@@ -103,9 +93,9 @@ def test_info_shows_sub_graph_instances(capsys):
 
 @pytest.mark.parametrize(("name", "delay"), [("loop_order_a.yml", "b.out1 │ a.in1"),
                                              ("loop_order_b.yml", "a.out1 │ b.in1")])
-def test_info_shows_that_edge_order_moves_the_delay(capsys, name, delay):
+def test_info_shows_that_edge_order_moves_the_delay(cli, name, delay):
     path = EXAMPLES / name
-    code, out, _ = run_cli(capsys, "graph", "info", path)
+    code, out, _ = cli("graph", "info", path)
     assert code == 0
     assert delay in out and "back edge" in out
     graph = bagel.load_graph(path)
@@ -122,16 +112,16 @@ def test_loop_order_examples_compute_what_their_comments_say():
 
 
 # ------------------------------------------------------------------------------ run
-def test_run_json_is_exact(capsys):
-    code, out, err = run_cli(capsys, "graph", "run", ACC, "--steps", "4", "--input", "x=1",
+def test_run_json_is_exact(cli):
+    code, out, err = cli("graph", "run", ACC, "--steps", "4", "--input", "x=1",
                              "--json")
     assert code == 0
     assert out == '{"outputs": ["sum"], "values": [[1.0], [2.0], [3.0], [4.0]]}\n'
     assert err == ""
 
 
-def test_run_json_keeps_full_precision(capsys):
-    code, out, _ = run_cli(capsys, "graph", "run", SINE, "-n", "50", "-i", "amplitude=0.7",
+def test_run_json_keeps_full_precision(cli):
+    code, out, _ = cli("graph", "run", SINE, "-n", "50", "-i", "amplitude=0.7",
                            "--json")
     assert code == 0
     expected = bagel.load_graph(SINE).compile().run(np.full((50, 1), 0.7))
@@ -140,83 +130,83 @@ def test_run_json_keeps_full_precision(capsys):
     assert np.array(data["values"]).tolist() == expected.tolist()  # bit for bit
 
 
-def test_run_json_writes_nan_and_infinity(capsys):
-    _, out, _ = run_cli(capsys, "graph", "run", ACC, "-n", "2", "-i", "x=nan", "--json")
+def test_run_json_writes_nan_and_infinity(cli):
+    _, out, _ = cli("graph", "run", ACC, "-n", "2", "-i", "x=nan", "--json")
     assert out == '{"outputs": ["sum"], "values": [[NaN], [NaN]]}\n'
     assert math.isnan(json.loads(out)["values"][0][0])
-    _, out, _ = run_cli(capsys, "graph", "run", ACC, "-n", "1", "-i", "x=-inf", "--json")
+    _, out, _ = cli("graph", "run", ACC, "-n", "1", "-i", "x=-inf", "--json")
     assert json.loads(out)["values"] == [[-math.inf]]
 
 
-def test_run_default_table_and_note_about_missing_inputs(capsys):
-    code, out, err = run_cli(capsys, "graph", "run", ACC, "--steps", "3")
+def test_run_default_table_and_note_about_missing_inputs(cli):
+    code, out, err = cli("graph", "run", ACC, "--steps", "3")
     assert code == 0
     assert "sum" in out and "0.0" in out
     assert "inputs not given are 0: x" in err
 
 
-def test_run_interpreter_backend_agrees(capsys):
-    _, fast, _ = run_cli(capsys, "graph", "run", LEGS, "-n", "30", "-i", "amplitude=2", "--json")
-    _, slow, _ = run_cli(capsys, "graph", "run", LEGS, "-n", "30", "-i", "amplitude=2", "--json",
+def test_run_interpreter_backend_agrees(cli):
+    _, fast, _ = cli("graph", "run", LEGS, "-n", "30", "-i", "amplitude=2", "--json")
+    _, slow, _ = cli("graph", "run", LEGS, "-n", "30", "-i", "amplitude=2", "--json",
                          "--backend", "interpreter")
     np.testing.assert_allclose(json.loads(fast)["values"], json.loads(slow)["values"], atol=1e-12)
 
 
-def test_run_unknown_input_suggests_close_matches(capsys):
-    code, _, err = run_cli(capsys, "graph", "run", SINE, "-i", "amplitud=1")
+def test_run_unknown_input_suggests_close_matches(cli):
+    code, _, err = cli("graph", "run", SINE, "-i", "amplitud=1")
     assert code == 2
     assert_one_line_error(err, "'amplitud'", "did you mean 'amplitude'")
 
 
 @pytest.mark.parametrize("item", ["x", "x=", "=1", "x=abc"])
-def test_run_bad_input_assignment(capsys, item):
-    code, _, err = run_cli(capsys, "graph", "run", ACC, "-i", item)
+def test_run_bad_input_assignment(cli, item):
+    code, _, err = cli("graph", "run", ACC, "-i", item)
     assert code == 2
     assert_one_line_error(err, "--input")
 
 
-def test_run_input_csv(capsys, tmp_path):
+def test_run_input_csv(cli, tmp_path):
     csv_in = tmp_path / "in.csv"
     csv_in.write_text("x\n1\n2\n\n3.5\n")
-    code, out, _ = run_cli(capsys, "graph", "run", ACC, "--input-csv", csv_in, "--json")
+    code, out, _ = cli("graph", "run", ACC, "--input-csv", csv_in, "--json")
     assert code == 0
     assert json.loads(out)["values"] == [[1.0], [3.0], [6.5]]
-    _, out, _ = run_cli(capsys, "graph", "run", ACC, "--input-csv", csv_in, "-n", "2", "--json")
+    _, out, _ = cli("graph", "run", ACC, "--input-csv", csv_in, "-n", "2", "--json")
     assert json.loads(out)["values"] == [[1.0], [3.0]]
-    code, _, err = run_cli(capsys, "graph", "run", ACC, "--input-csv", csv_in, "-n", "5")
+    code, _, err = cli("graph", "run", ACC, "--input-csv", csv_in, "-n", "5")
     assert code == 2
     assert_one_line_error(err, "3 rows", "5")
 
 
-def test_run_csv_with_constant_inputs(capsys, tmp_path):
+def test_run_csv_with_constant_inputs(cli, tmp_path):
     csv_in = tmp_path / "in.csv"
     csv_in.write_text(" amplitude \n1\n")
-    code, _, err = run_cli(capsys, "graph", "run", SINE, "--input-csv", csv_in,
+    code, _, err = cli("graph", "run", SINE, "--input-csv", csv_in,
                            "-i", "amplitude=2")
     assert code == 2
     assert_one_line_error(err, "'amplitude'", "both")
 
 
-def test_run_csv_bad_header_names_the_column(capsys, tmp_path):
+def test_run_csv_bad_header_names_the_column(cli, tmp_path):
     csv_in = tmp_path / "in.csv"
     csv_in.write_text("amplitude,amplitdue\n1,2\n")
-    code, _, err = run_cli(capsys, "graph", "run", SINE, "--input-csv", csv_in)
+    code, _, err = cli("graph", "run", SINE, "--input-csv", csv_in)
     assert code == 2
     assert_one_line_error(err, f"{csv_in}:1", "column 2", "'amplitdue'",
                           "did you mean 'amplitude'")
 
 
-def test_run_csv_bad_value_names_line_and_column(capsys, tmp_path):
+def test_run_csv_bad_value_names_line_and_column(cli, tmp_path):
     csv_in = tmp_path / "in.csv"
     csv_in.write_text("x\n1\nfoo\n")
-    code, _, err = run_cli(capsys, "graph", "run", ACC, "--input-csv", csv_in)
+    code, _, err = cli("graph", "run", ACC, "--input-csv", csv_in)
     assert code == 2
     assert_one_line_error(err, f"{csv_in}:3", "column 'x'", "'foo'")
 
 
-def test_run_writes_csv_and_plot(capsys, tmp_path):
+def test_run_writes_csv_and_plot(cli, tmp_path):
     csv_out, png = tmp_path / "out.csv", tmp_path / "out.png"
-    code, out, err = run_cli(capsys, "graph", "run", LEGS, "-n", "20", "-i", "amplitude=1",
+    code, out, err = cli("graph", "run", LEGS, "-n", "20", "-i", "amplitude=1",
                              "--csv", csv_out, "--plot", png)
     assert code == 0
     assert out == ""
@@ -229,40 +219,40 @@ def test_run_writes_csv_and_plot(capsys, tmp_path):
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
-def test_run_json_and_csv_exclude_each_other(capsys, tmp_path):
-    code, _, err = run_cli(capsys, "graph", "run", ACC, "--json", "--csv", tmp_path / "o.csv")
+def test_run_json_and_csv_exclude_each_other(cli, tmp_path):
+    code, _, err = cli("graph", "run", ACC, "--json", "--csv", tmp_path / "o.csv")
     assert code == 2
     assert "either --json or --csv" in err
 
 
 # ------------------------------------------------------------- dot, draw, flatten, schema
-def test_dot_to_stdout_and_file(capsys, tmp_path):
-    code, out, _ = run_cli(capsys, "graph", "dot", SINE)
+def test_dot_to_stdout_and_file(cli, tmp_path):
+    code, out, _ = cli("graph", "dot", SINE)
     assert code == 0
     assert out.startswith('digraph "sine_oscillator.yml" {')
     assert "style=dashed" in out
     target = tmp_path / "g.dot"
-    code, out, err = run_cli(capsys, "graph", "dot", SINE, "-o", target)
+    code, out, err = cli("graph", "dot", SINE, "-o", target)
     assert code == 0 and out == "" and "wrote" in err
     assert target.read_text().startswith("digraph")
 
 
-def test_draw_writes_png(capsys, tmp_path):
+def test_draw_writes_png(cli, tmp_path):
     target = tmp_path / "g.png"
-    code, _, _ = run_cli(capsys, "graph", "draw", LEGS, "-o", target)
+    code, _, _ = cli("graph", "draw", LEGS, "-o", target)
     assert code == 0
     assert target.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
-def test_draw_unknown_image_format_is_an_error(capsys, tmp_path):
-    code, _, err = run_cli(capsys, "graph", "draw", ACC, "-o", tmp_path / "g.xyz")
+def test_draw_unknown_image_format_is_an_error(cli, tmp_path):
+    code, _, err = cli("graph", "draw", ACC, "-o", tmp_path / "g.xyz")
     assert code == 2
     assert_one_line_error(err, "g.xyz")
 
 
-def test_flatten_keeps_the_numbers(capsys, tmp_path):
+def test_flatten_keeps_the_numbers(cli, tmp_path):
     target = tmp_path / "flat.yml"
-    code, _, _ = run_cli(capsys, "graph", "flatten", LEGS, "-o", target)
+    code, _, _ = cli("graph", "flatten", LEGS, "-o", target)
     assert code == 0
     flat = bagel.load_graph(target)
     assert not [n for n in flat.nodes if n.type == "SUBGRAPH"]
@@ -273,20 +263,20 @@ def test_flatten_keeps_the_numbers(capsys, tmp_path):
     flat_declared = bagel.ParameterView(flat, declared_only=True)
     assert sorted(flat_declared.upper.tolist()) == sorted(declared.upper.tolist())
     assert sorted(flat_declared.lower.tolist()) == sorted(declared.lower.tolist())
-    code, out, _ = run_cli(capsys, "graph", "flatten", LEGS)
+    code, out, _ = cli("graph", "flatten", LEGS)
     assert code == 0 and out == target.read_text()
 
 
-def test_schema_command_prints_the_path_and_modeline(capsys):
-    code, out, _ = run_cli(capsys, "graph", "schema")
+def test_schema_command_prints_the_path_and_modeline(cli):
+    code, out, _ = cli("graph", "schema")
     assert code == 0
     path, line = out.splitlines()
     assert Path(path).is_file()
     assert line.startswith("# yaml-language-server: $schema=file://")
 
 
-def test_help_lists_the_commands(capsys):
-    code, out, _ = run_cli(capsys, "graph", "--help")
+def test_help_lists_the_commands(cli):
+    code, out, _ = cli("graph", "--help")
     assert code == 0
     for command in ("validate", "info", "run", "dot", "draw", "flatten", "schema"):
         assert command in out

@@ -9,7 +9,6 @@ import numpy as np
 import pytest
 import yaml
 
-from bolero_app.cli import main
 from bolero_core import registry
 from bolero_core.config import build_controller, from_dict, from_yaml, load
 from bolero_core.controller import ContextualController, Controller
@@ -162,12 +161,11 @@ def test_from_dict_without_file_names_the_section():
         from_dict({"Environment": {"type": "objective_function", "foo": 1}})
 
 
-def test_bolero_run_writes_results(tmp_path, capsys, monkeypatch):
+def test_bolero_run_writes_results(tmp_path, cli, monkeypatch):
     config = write(tmp_path, LEARNING)
     out = tmp_path / "out"
-    with pytest.raises(SystemExit) as exit_info:
-        main(["run", str(config), "--out", str(out), "--quiet"])
-    assert exit_info.value.code in (0, None)
+    result = cli("run", config, "--out", out, "--quiet")
+    assert result.code == 0, result.err
     with open(out / "feedbacks.csv") as f:
         rows = list(csv.reader(f))
     assert rows[0] == ["episode", "feedback"] and len(rows) == 61
@@ -178,30 +176,25 @@ def test_bolero_run_writes_results(tmp_path, capsys, monkeypatch):
     assert (out / "behavior_search.pickle").exists()
     # default folder: runs/<stem>-<timestamp> under the current folder
     monkeypatch.chdir(tmp_path)
-    with pytest.raises(SystemExit):
-        main(["run", str(config)])
+    result = cli("run", config)
     runs = list((tmp_path / "runs").iterdir())
-    assert len(runs) == 1 and runs[0].name.startswith("learning-")
-    assert "60 episodes" in capsys.readouterr().err
+    assert result.code == 0 and len(runs) == 1 and runs[0].name.startswith("learning-")
+    assert "60 episodes" in result.err
 
 
-def test_bolero_run_reports_config_errors_in_one_line(tmp_path, capsys):
+def test_bolero_run_reports_config_errors_in_one_line(tmp_path, cli):
     config = write(tmp_path, "Environment:\n  type: objective_function\nController:\n"
                              "  n_episode: 3\n")
-    with pytest.raises(SystemExit) as exit_info:
-        main(["run", str(config), "--out", str(tmp_path / "o")])
-    assert exit_info.value.code == 2
-    err = capsys.readouterr().err
+    code, _, err = cli("run", config, "--out", tmp_path / "o")
+    assert code == 2
     assert "learning.yml:4: Controller: unknown key 'n_episode'" in err
     assert "Traceback" not in err
     assert not (tmp_path / "o").exists()
 
 
 @pytest.mark.slow
-def test_paper_listing_2_shape_runs(tmp_path):
+def test_paper_listing_2_shape_runs(tmp_path, cli):
     """SABRE on the locomotion environment, configured like the paper's Listing 2."""
-    pytest.importorskip("sabre.behavior_search")
-    pytest.importorskip("locomotion_env.environment")
     from bolero_data import graphs_dir
 
     (tmp_path / "Sabre.yml").write_text(
@@ -220,7 +213,6 @@ def test_paper_listing_2_shape_runs(tmp_path):
           MaxEvaluations: 8
         """)
     out = tmp_path / "out"
-    with pytest.raises(SystemExit) as exit_info:
-        main(["run", str(config), "--out", str(out), "--quiet"])
-    assert exit_info.value.code in (0, None)
+    result = cli("run", config, "--out", out, "--quiet")
+    assert result.code == 0, result.err
     assert (out / "feedbacks.csv").read_text().count("\n") == 9
