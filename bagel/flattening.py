@@ -20,7 +20,9 @@ contiguously at its node's place):
   order, which also keeps every merge's summation order), so nodes first appear in the
   relation list in that order, and c_bagel's sweep sort then emits them in that order;
 * a hidden node with no same-step input would not appear early enough (or at all), so it
-  gets an edge to one extra PIPE node, ``__flatten_order__``, whose output is unused;
+  gets an edge to one extra PIPE node, ``__flatten_order__``, whose output is unused (a
+  second one, ``__flatten_order___2``, ... after every 256 such edges, c_bagel's limit per
+  port);
 * a node that is never evaluated (:func:`bagel.order.unevaluated_nodes`), and everything
   inside a SUBGRAPH node that is never evaluated, is copied with all its edges marked
   ``ignore_for_sort: 1``, so it stays outside every relation and is not evaluated in the
@@ -35,6 +37,7 @@ from .errors import BagelError
 from .model import Edge, Graph, InputPort, Node, OutputPort
 from .order import step_order, unevaluated_nodes
 from .parameters import _declarations, iter_slots
+from .portability import C_BAGEL_MAX_EDGES
 
 __all__ = ["flatten_graph", "flatten_with_names", "ORDER_NODE_NAME"]
 
@@ -144,7 +147,8 @@ class _Flattener:
             by_sink.setdefault(dst[0], []).append((flat, path, k))
         hidden = [n for n in self.nodes if n.type not in ("INPUT", "OUTPUT")]
         outputs = [n for n in self.nodes if n.type == "OUTPUT"]
-        order_node: Node | None = None
+        order_nodes: list[Node] = []
+        order_count: list[int] = []
         edges: list[Edge] = []
         origin: dict[tuple, int] = {}  # (path, original edge index) -> flat edge index
 
@@ -156,14 +160,16 @@ class _Flattener:
                 introduced.update((edge.from_id, edge.to_id))
 
         def order_edge(node_id: int) -> None:
-            nonlocal order_node
-            if order_node is None:
-                name = ORDER_NODE_NAME
+            # c_bagel keeps at most C_BAGEL_MAX_EDGES edges per port: one more order node then
+            if not order_nodes or order_count[-1] == C_BAGEL_MAX_EDGES:
+                name = ORDER_NODE_NAME + (f"_{len(order_nodes) + 1}" if order_nodes else "")
                 while name in names:
                     name = "_" + name
-                order_node = Node(self.new_id(), "PIPE", name, [InputPort("in1")],
-                                  [OutputPort("out1")])
-            relation(Edge(node_id, 0, order_node.id, 0, 1.0))
+                order_nodes.append(Node(self.new_id(), "PIPE", name, [InputPort("in1")],
+                                        [OutputPort("out1")]))
+                order_count.append(0)
+            order_count[-1] += 1
+            relation(Edge(node_id, 0, order_nodes[-1].id, 0, 1.0))
 
         def emit(node: Node) -> None:
             incoming = by_sink.get(node.id, [])
@@ -191,8 +197,7 @@ class _Flattener:
         for node in outputs:
             emit(node)
         nodes = [n for n in self.nodes if n.type == "INPUT"] + hidden
-        if order_node is not None:
-            nodes.append(order_node)
+        nodes += order_nodes
         nodes += outputs
         # keep the original file order of the top-level INPUT and OUTPUT nodes
         flat = Graph(nodes, edges, extra=dict(self.graph.extra), source=self.graph.source)

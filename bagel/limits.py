@@ -13,7 +13,7 @@ MAX_FILE_BYTES             8 MiB           size of one YAML file (graph or confi
 MAX_YAML_VALUES            1,000,000       scalars, lists and mappings of one file, each
                                            alias counted with everything it repeats
 MAX_YAML_DEPTH             100             nesting of lists and mappings in one file
-MAX_GRAPH_NODES            50,000          nodes of a graph with every sub-graph instance
+MAX_GRAPH_NODES            20,000          nodes of a graph with every sub-graph instance
                                            expanded (what evaluating it costs)
 MAX_SUBGRAPH_DEPTH         32              levels of sub-graphs inside sub-graphs
 MAX_NAME_LENGTH            254             characters of a node, port or sub-graph file
@@ -42,7 +42,7 @@ MAX_YAML_VALUES = 1_000_000
 #: Deepest nesting of YAML lists and mappings.
 MAX_YAML_DEPTH = 100
 #: Most nodes of a graph with all its sub-graph instances expanded.
-MAX_GRAPH_NODES = 50_000
+MAX_GRAPH_NODES = 20_000
 #: Most levels of sub-graphs (a graph with a SUBGRAPH node has depth 1).
 MAX_SUBGRAPH_DEPTH = 32
 #: Longest node, port or sub-graph file name (c_bagel keeps 254 characters).

@@ -318,7 +318,7 @@ class Graph:
             [n.copy() for n in self.nodes],
             [e.copy() for e in self.edges],
             {k: v.copy() for k, v in self.parameters.items()},
-            _copy.deepcopy(self.extra),
+            _copy.deepcopy(self.extra) if self.extra else None,
             self.source,
         )
 

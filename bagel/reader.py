@@ -111,8 +111,10 @@ class GraphReader:
         self.notes: list[str] = []
 
     # -------------------------------------------------------------- sub-graphs
-    def load_child(self, name: str, base_dir: Path | None) -> tuple[Graph, int, int]:
-        """Sub-graph file ``name`` (a fresh copy), its expanded node count and its levels."""
+    def load_child(self, name: str, base_dir: Path | None,
+                   budget: int) -> tuple[Graph, int, int]:
+        """Sub-graph file ``name`` (a fresh copy), its expanded node count and its levels;
+        ``budget``: how many nodes the including graph may still expand to."""
         if len(name) > MAX_NAME_LENGTH:
             raise _FileError(f"sub-graph file name is {len(name)} characters long; c_bagel "
                              f"keeps {MAX_NAME_LENGTH} (bagel.limits.MAX_NAME_LENGTH)")
@@ -134,6 +136,13 @@ class GraphReader:
         graph, count, levels = self.cache[path]
         if self.depth + 1 + levels > MAX_SUBGRAPH_DEPTH:
             raise _FileError(self.too_deep())
+        if count >= budget:  # before copying: a fan-out of files must not fill the memory
+            raise _FileError(f"the graph expands to more than {MAX_GRAPH_NODES} nodes with its "
+                             "sub-graph instances (bagel.limits.MAX_GRAPH_NODES)")
+        if not _next_to(name, base_dir, path):
+            self.notes.append(f"sub-graph file {name!r} was found at {shown_path(path)}; c_bagel "
+                              "looks only next to the including file (or at an absolute path "
+                              "without '~') and cannot load it")
         return graph.copy(), count, levels
 
     @staticmethod
@@ -183,7 +192,7 @@ class GraphReader:
         next_id, count, levels = 1, 0, 0
         for item in _sequence(top["nodes"][1], source, "'nodes'"):
             node, used_counter, size, sub_levels = self.parse_node(
-                item, source, base_dir, next_id, file_warnings, names)
+                item, source, base_dir, next_id, file_warnings, names, MAX_GRAPH_NODES - count)
             next_id += used_counter
             count += size
             levels = max(levels, sub_levels)
@@ -208,9 +217,10 @@ class GraphReader:
         return graph, count, levels
 
     def parse_node(self, item: yaml.Node, source: str, base_dir: Path | None, next_id: int,
-                   file_warnings: _Warnings, names: dict) -> tuple[Node, int, int, int]:
+                   file_warnings: _Warnings, names: dict,
+                   budget: int) -> tuple[Node, int, int, int]:
         """One node: ``(node, 1 if it took an id from the counter, expanded node count,
-        levels of sub-graphs)``."""
+        levels of sub-graphs)``; ``budget``: nodes the graph may still expand to."""
         loc = Location(source, line_of(item))
         if not isinstance(item, yaml.MappingNode):
             raise BagelError(f"{loc}: a node must be a mapping (id, type, name, ...)")
@@ -230,16 +240,16 @@ class GraphReader:
         used_counter = 0
         if "id" in keys:
             node_id = get(read_int, "id")
-            if node_id == 0:
-                raise err("node id 0 is not allowed: c_bagel stops evaluating a graph at the "
-                          "first node with id 0 (ids start at 1)", "id")
-            if node_id > MAX_NODE_ID:
-                raise err(f"node id {node_id} is larger than {MAX_NODE_ID} "
-                          "(bagel.limits.MAX_NODE_ID; c_bagel reads ids with atol)", "id")
         else:
             node_id, used_counter = next_id, 1
         name = get(scalar_text, "name") if "name" in keys else f"node_{node_id}"
         label = f"node {name[:60]!r}{'...' if len(name) > 60 else ''} (id {node_id})"
+        if node_id == 0:
+            raise err("node id 0 is not allowed: c_bagel stops evaluating a graph at the "
+                      "first node with id 0 (ids start at 1)", "id")
+        if node_id > MAX_NODE_ID:
+            raise err(f"node id {node_id} is larger than {MAX_NODE_ID} "
+                      "(bagel.limits.MAX_NODE_ID; c_bagel reads ids with atol)", "id")
         if len(name) > MAX_NAME_LENGTH:
             raise err(f"node name is {len(name)} characters long; c_bagel keeps only "
                       f"{MAX_NAME_LENGTH}, so two nodes could become one "
@@ -265,11 +275,15 @@ class GraphReader:
             if "subgraph_name" not in keys:
                 raise err("SUBGRAPH node without 'subgraph_name'")
             node.subgraph_name = get(scalar_text, "subgraph_name")
+            n_notes = len(self.notes)
             try:
-                node.subgraph, child_size, child_levels = self.load_child(node.subgraph_name,
-                                                                          base_dir)
+                node.subgraph, child_size, child_levels = self.load_child(
+                    node.subgraph_name, base_dir, budget)
             except _FileError as exc:
                 raise err(str(exc), "subgraph_name") from None
+            if len(self.notes) > n_notes and self.notes[-1].startswith("sub-graph file"):
+                self.notes[-1] = f"{source}:{line_of(keys['subgraph_name'][1])}: {label}: " \
+                                 + self.notes[-1]
             size, levels = 1 + child_size, 1 + child_levels
         elif "subgraph_name" in keys:
             node.extra["subgraph_name"] = to_python(keys["subgraph_name"][1])
@@ -468,9 +482,8 @@ class GraphReader:
         edge = Edge(src.id, port(src, "fromNodeOutputIdx", "fromNodeOutput", "output"),
                     dst.id, port(dst, "toNodeInputIdx", "toNodeInput", "input"), location=loc)
         if "weight" not in keys:
-            edge.weight = 0.0
+            edge.weight = 0.0  # c_bagel's edge records are zero-filled
             file_warnings.add("weight", str(loc), f"{label}: no 'weight'")
-            self.notes.append(f"{loc}: {label}: no 'weight' (c_bagel reads 0.0; so does bagel)")
         for key, (knode, vnode) in keys.items():
             try:
                 if key == "weight":
@@ -504,14 +517,12 @@ class GraphReader:
                                 "sub-graph); give the port by index")
             return c_hits[0]
         if o_hits:
-            if o_hits[0] != 0:
-                file_warnings.add("name", where, f"{node.describe()} has no {kind} port "
-                                  f"{pname!r} in c_bagel (its names there: "
-                                  f"{', '.join(map(repr, theirs))})")
-            self.notes.append(f"{where}: c_bagel has no {kind} port {pname!r} on "
-                              f"{node.describe()} (its names there: {', '.join(map(repr, theirs))})"
-                              f"; it connects port 0"
-                              + (", not the port bagel connects" if o_hits[0] else ""))
+            if o_hits[0] != 0:  # c_bagel falls back to port 0 (its edge record is zero-filled)
+                text = (f"{node.describe()} has no {kind} port {pname!r} in c_bagel (its names "
+                        f"there: {', '.join(map(repr, theirs))})")
+                file_warnings.add("name", where, text)
+                self.notes.append(f"{where}: {text}; c_bagel connects port 0, bagel port "
+                                  f"{o_hits[0]}")
             return o_hits[0]
         raise fail(key, f"{node.describe()} has no {kind} port {pname!r}"
                         f"{did_you_mean(pname, list(dict.fromkeys(ours + theirs)))}")
@@ -590,6 +601,21 @@ def _check_unique(graph: Graph) -> None:
                              f"(first used at line {names[n.name].location.line})")
         ids[n.id] = n
         names[n.name] = n
+
+
+def _next_to(name: str, base_dir: Path | None, found: Path) -> bool:
+    """Whether c_bagel finds sub-graph file ``name`` where bagel found it (``found``)."""
+    if name.startswith("~"):
+        return False
+    p = Path(name)
+    if p.is_absolute():
+        return True
+    if base_dir is None:
+        return False
+    try:
+        return (base_dir / p).resolve() == found
+    except (OSError, RuntimeError):
+        return False
 
 
 def reader_for(base_dir: str | os.PathLike | None, search_path, allowed_dirs) -> GraphReader:

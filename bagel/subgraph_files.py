@@ -14,7 +14,9 @@ A name is tried relative to the including file's folder, then in each ``search_p
 folder, then in the shipped ``graphs/`` and ``graphs/lib/``; absolute names and ``~`` are
 tried as they are. Every candidate is resolved (``..`` and symbolic links included) and
 skipped unless it lies inside an allowed folder, *before* anything is asked of the file
-system about it, so an error never depends on whether an outside file exists.
+system about it, so an error never depends on whether an outside file exists: a name that
+leads outside somewhere, with no file inside, is "outside the allowed folders"; otherwise
+it is "not found".
 """
 
 from __future__ import annotations
@@ -91,14 +93,15 @@ class SubgraphFiles:
         else:
             candidates = ([including_dir / path] if including_dir is not None else [])
             candidates += [d / path for d in self.search_path]
-        inside = [c for c in (_real(c) for c in candidates) if self.allowed(c)]
+        reals = [_real(c) for c in candidates]
+        inside = [c for c in reals if self.allowed(c)]
         for real in inside:
             try:
                 if real.is_file():
                     return real
             except OSError:
                 continue
-        if not inside:
+        if len(inside) < len(reals):  # the name leads outside somewhere, and nothing inside
             raise BagelError(f"sub-graph file {name!r} is outside the allowed folders (the "
                              "graph's own folder tree and the shipped graph library; allow "
                              "others with allowed_dirs=[...] or --allow-dir)")

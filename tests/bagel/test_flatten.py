@@ -16,9 +16,9 @@ nodes:
 - {id: 1, type: INPUT, name: x}
 - {id: 2, type: INPUT, name: z}
 - {id: 3, type: SUBGRAPH, name: S, subgraph_name: loop_child.yml,
-   inputs: [{name: u, type: SUM, bias: 0.1}]}
+   inputs: [{name: u, type: SUM, bias: 0.1, default: 0}]}
 - {id: 4, type: SIN, name: f}
-- {id: 5, type: PIPE, name: counter, inputs: [{name: in1, bias: 1.0}]}
+- {id: 5, type: PIPE, name: counter, inputs: [{name: in1, type: SUM, bias: 1.0, default: 0}]}
 - {id: 6, type: OUTPUT, name: y}
 - {id: 7, type: OUTPUT, name: c}
 edges:

@@ -57,8 +57,8 @@ edges:
 def test_numbers_round_trip_exactly():
     g = bagel.Graph.from_yaml_string("""\
 nodes:
-- {id: 1, type: INPUT, name: x, inputs: [{bias: inf, default: -inf}]}
-- {id: 2, type: OUTPUT, name: y, inputs: [{bias: nan, default: 1e-300}]}
+- {id: 1, type: INPUT, name: x, inputs: [{type: SUM, bias: inf, default: -inf}]}
+- {id: 2, type: OUTPUT, name: y, inputs: [{type: SUM, bias: nan, default: 1e-300}]}
 edges:
 - {fromNodeId: 1, toNodeId: 2, weight: 0.1}
 """)

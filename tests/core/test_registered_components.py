@@ -2,8 +2,8 @@
 defaults, follows its protocol, gives the same result twice with the same seed and survives
 pickling (DESIGN.md section 11, habit 7).
 
-Components whose module does not import yet are skipped with the reason; those that need
-constructor arguments take them from :data:`ARGUMENTS`.
+A name that does not resolve (its module does not import, its class is gone) fails its
+tests; components that need constructor arguments take them from :data:`ARGUMENTS`.
 """
 
 from __future__ import annotations
@@ -70,10 +70,7 @@ SEED_NAMES = ("random_state", "seed")
 
 def build(name):
     """Construct ``name`` with its arguments and a fixed seed where it takes one."""
-    try:
-        factory = registry.lookup(name)
-    except RegistryError as exc:
-        pytest.skip(f"{name}: {exc}")
+    factory = registry.lookup(name)  # a failed lookup fails the test
     original = _first_name_of(name, factory)
     if original != name:
         pytest.skip(f"{name} is an alias of {original}, which is tested")
@@ -85,8 +82,6 @@ def build(name):
     for seed_name in SEED_NAMES:
         if seed_name in params and seed_name not in kwargs:
             kwargs[seed_name] = 0
-    if name == "skopt_optimizer":
-        pytest.importorskip("skopt", reason="scikit-optimize is not installed")
     return factory(**kwargs)
 
 

@@ -97,10 +97,7 @@ def test_batched_evaluation_equals_single_evaluation(default_graph):
 
 
 def test_default_graph_flattens_to_c_bagel_types_and_keys(default_graph):
-    try:
-        flat = bagel.flatten(default_graph)
-    except ModuleNotFoundError:  # pragma: no cover - until the engine's flatten lands
-        pytest.skip("bagel.flatten is not available yet")
+    flat = bagel.flatten(default_graph)
     bagel.validate(flat)
     assert {n.type for n in flat.nodes} <= set(ATOMIC_TYPES)
     assert flat.output_names == ACTUATORS

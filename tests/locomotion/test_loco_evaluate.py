@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 from loco_helpers import GRAPHS, constant
 
+import bagel
 import locomotion_env as le
 from bolero_core.evaluation import InProcessEvaluator
 from locomotion_env.fitness import COLLISION_FITNESS, FAILURE_FITNESS
@@ -45,7 +46,6 @@ def test_batch_with_threads_equals_single_evaluations():
 
 
 def test_cpg_graph_rollout_equals_step():
-    bagel = pytest.importorskip("bagel")
     graph = bagel.load_graph(str(GRAPHS / "easy4_cpg.yml"))
     cfg = {"MaxTime": 2000}
     assert le.bind_controller(graph, le.load_robot(le.EnvConfig.from_mapping(cfg))).open_loop

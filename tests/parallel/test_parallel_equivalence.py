@@ -62,7 +62,8 @@ def test_the_worker_count_does_not_change_results(n_workers):
 
 def _sabre_run(evaluator, task_kind: str):
     """A short SABRE evolution; returns its logbook and last population's metrics."""
-    sabre_algorithm = pytest.importorskip("sabre.algorithm")
+    from sabre.algorithm import Sabre
+
     if task_kind == "signal":
         from sabre.tasks import pattern_graph
 
@@ -75,7 +76,7 @@ def _sabre_run(evaluator, task_kind: str):
 
         initial = bagel.load_graph(str(graphs_dir() / "easy4_cpg.yml"))
         config = {"seed": 2, "population_size": 6, "max_generations": 2, "max_evaluations": None}
-    run = sabre_algorithm.Sabre(config, initial)
+    run = Sabre(config, initial)
     run.run(evaluator)
     return [dict(record) for record in run.logbook], [g.metrics for g in run.population]
 
@@ -100,14 +101,14 @@ def _compare_back_ends(task, task_kind: str, client) -> list:
 
 
 def test_sabre_logbooks_are_identical_on_every_back_end(client):
-    pytest.importorskip("sabre.tasks")
     logbook = _compare_back_ends(_signal_task(), "signal", client)
     assert len(logbook) == 4 and logbook[-1]["min"] <= logbook[0]["min"]
 
 
 @pytest.mark.slow
 def test_sabre_locomotion_logbooks_are_identical_on_every_back_end(client):
-    locomotion_env = pytest.importorskip("locomotion_env")
+    import locomotion_env
+
     task = locomotion_env.LocomotionTask({"MaxTime": 2000, "EvaluationCountdown": 500}, nthread=1)
     logbook = _compare_back_ends(task, "locomotion", client)
     assert len(logbook) == 2 and all(np.isfinite(r["min"]) for r in logbook)

@@ -13,7 +13,6 @@ EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "parallel_evaluatio
 
 @pytest.mark.slow
 def test_parallel_evaluation_example(tmp_path):
-    pytest.importorskip("locomotion_env")
     done = subprocess.run([sys.executable, str(EXAMPLE)], capture_output=True, text=True,
                           timeout=240, cwd=tmp_path)
     assert done.returncode == 0, done.stderr
