@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import re
 import warnings
 from collections.abc import Mapping
 from pathlib import Path
@@ -30,7 +31,7 @@ from deap import tools
 
 from .config import config_from_dict, config_to_dict
 from .errors import CheckpointError, SabreConfigError, SabreError
-from .genome import FitnessMin, Genome, same_individual
+from .genome import FitnessMin, Genome, _copy_sharing_children, same_individual
 from .innovation import InnovationRegistry
 from .speciation import Species
 
@@ -250,33 +251,46 @@ def _base_dir(source: str | None) -> str | None:
     return str(path.resolve().parent) if path.is_file() else None
 
 
+#: The numbers of a graph text that SABRE changes: port biases and defaults, edge weights.
+_VALUE = re.compile(r"(?<=, )(bias|default|weight): ([^,}\n]+)")
+
+
 class _Graphs:
-    """Parses stored graph texts (each distinct text once) and repairs their sub-graphs."""
+    """Rebuilds graphs from their stored texts, each structure parsed once.
+
+    Genomes of one structure differ in biases, defaults and weights only. The first
+    text of a structure is parsed with bagel's safe loader (its sub-graphs repaired
+    from their stored texts); the others are copies of it (sharing the child graphs
+    SABRE never edits, as :meth:`Genome.copy` does) with their numbers written in,
+    and each copy must give back its stored text exactly, else it is parsed too.
+    """
 
     def __init__(self, reader: _Reader) -> None:
         self.reader = reader
-        self._parsed: dict[tuple[str, str | None], Any] = {}
+        self._bases: dict[tuple, tuple[Any, frozenset[str]]] = {}
+        self._children: dict[int, Any] = {}  # stored text -> the shared child graph
         self._same: dict[tuple[str | None, int], bool] = {}
 
-    def parse(self, text: str, source: str | None, key: str) -> Any:
-        from bagel import BagelError, Graph
-
-        cache_key = (text, source)
-        graph = self._parsed.get(cache_key)
-        if graph is None:
-            try:
-                with warnings.catch_warnings():
-                    warnings.simplefilter("ignore")  # shown when the graph was first loaded
-                    graph = Graph.from_yaml_string(text, base_dir=_base_dir(source),
-                                                   source=source or "<checkpoint>")
-            except BagelError as exc:
-                raise self.reader.fail(key, f"graph does not load: {exc}") from None
-            graph.source = source
-            self._parsed[cache_key] = graph
-        return graph.copy()
-
     def graph(self, text: str, source: str | None, subgraphs: dict[str, int], key: str) -> Any:
-        graph = self.parse(text, source, key)
+        base_key = (_VALUE.sub(r"\1: #", text), source, tuple(sorted(subgraphs.items())))
+        base = self._bases.get(base_key)
+        if base is None:
+            graph = self.parse(text, source, subgraphs, key)
+            fixed = _fixed_children(graph)
+            for node in graph.nodes:  # one object per stored child text, as in the run
+                if node.name in fixed:
+                    node.subgraph = self._children.setdefault(subgraphs[node.name],
+                                                              node.subgraph)
+            self._bases[base_key] = (graph, fixed)
+            return _copy_sharing_children(graph, fixed)
+        graph = _copy_sharing_children(*base)
+        if _write_values(graph, text):
+            return graph
+        return self.parse(text, source, subgraphs, key)
+
+    def parse(self, text: str, source: str | None, subgraphs: dict[str, int], key: str) -> Any:
+        """Parse ``text`` and put back every sub-graph that now reads differently."""
+        graph = self.parse_text(text, source, key)
         for path in sorted(subgraphs, key=lambda p: p.count("/")):
             node = _node_at(graph, path)
             if node is None:
@@ -290,13 +304,55 @@ class _Graphs:
             if same is None:
                 same = self._same[same_key] = child.to_yaml_string() == want
             if not same:
-                node.subgraph = self.parse(want, child.source, f"{key}.subgraphs.{path}")
+                node.subgraph = self.parse_text(want, child.source, f"{key}.subgraphs.{path}")
         found = {p for p, _ in graph.iter_subgraphs()}
         if found != set(subgraphs):
             extra = sorted(found ^ set(subgraphs))[0]
             raise self.reader.fail(f"{key}.subgraphs", f"the sub-graphs do not match the "
                                                        f"graph (at {extra!r})")
         return graph
+
+    def parse_text(self, text: str, source: str | None, key: str) -> Any:
+        from bagel import BagelError, Graph
+
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")  # shown when the graph was first loaded
+                graph = Graph.from_yaml_string(text, base_dir=_base_dir(source),
+                                               source=source or "<checkpoint>")
+        except BagelError as exc:
+            raise self.reader.fail(key, f"graph does not load: {exc}") from None
+        graph.source = source
+        return graph
+
+
+def _fixed_children(graph: Any) -> frozenset[str]:
+    """SUBGRAPH nodes without declared parameters inside (SABRE never edits them)."""
+    from bagel import ParameterView
+
+    if not any(n.subgraph is not None for n in graph.nodes):
+        return frozenset()
+    inner = {name.split("/", 1)[0] for name in ParameterView(graph, declared_only=True).names
+             if "/" in name.split("->", 1)[0]}
+    return frozenset(n.name for n in graph.nodes if n.subgraph is not None
+                     and n.name not in inner)
+
+
+def _write_values(graph: Any, text: str) -> bool:
+    """Write the biases, defaults and weights of ``text`` into ``graph`` (same structure);
+    True if the graph then writes exactly ``text``."""
+    try:
+        values = [float(m.group(2)) for m in _VALUE.finditer(text)]
+    except ValueError:
+        return False
+    ports = [p for n in graph.nodes for p in n.inputs]
+    if len(values) != 2 * len(ports) + len(graph.edges):
+        return False
+    for k, port in enumerate(ports):
+        port.bias, port.default = values[2 * k], values[2 * k + 1]
+    for edge, value in zip(graph.edges, values[2 * len(ports):], strict=True):
+        edge.weight = value
+    return graph.to_yaml_string() == text
 
 
 def _node_at(graph: Any, path: str) -> Any:
@@ -481,19 +537,5 @@ def decode_state(data: Mapping[str, Any], texts: list[str], source: str = "<chec
     hof.keys = [item.fitness for item in reversed(hof.items)]
     state["hall_of_fame"] = hof
     state["logbook"] = _logbook(r, r.get(data, "logbook", "", dict))
-    _share_fixed_children(genomes, entries)
     extra = r.get(data, "extra", "", dict)
     return state, extra
-
-
-def _share_fixed_children(genomes: list[Genome], entries: list[dict]) -> None:
-    """Let genomes share the equal child graphs SABRE never edits, as their copies did."""
-    shared: dict[int, Any] = {}
-    for genome, entry in zip(genomes, entries, strict=True):
-        fixed = genome._fixed_children()
-        if not fixed:
-            continue
-        for node in genome.graph.nodes:
-            if node.name in fixed:
-                node.subgraph = shared.setdefault(entry["subgraphs"][node.name], node.subgraph)
-        genome.touch(structure=True)

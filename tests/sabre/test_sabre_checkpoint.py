@@ -77,6 +77,11 @@ def test_the_restored_state_is_the_same_objects_and_graphs(tmp_path):
     assert [dict(r) for r in restored.logbook] == [dict(r) for r in sabre.logbook]
     assert restored.logbook.header == sabre.logbook.header
     assert np.array_equal(restored.rng.random(5), sabre.rng.random(5))
+    # the child graphs SABRE never edits are shared again, as copies share them in a run
+    kernel = next(n.name for n in restored.template.graph.nodes if n.type == "SUBGRAPH")
+    children = {id(n.subgraph) for g in restored.population for n in g.graph.nodes
+                if n.name == kernel}
+    assert len(children) == 1
 
 
 def test_the_run_continues_exactly_after_a_checkpoint_in_the_middle_of_a_generation(tmp_path):
