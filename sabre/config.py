@@ -19,11 +19,13 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-import yaml
-
+from bagel.errors import did_you_mean
 from bagel.nodetypes import FUNCTION_TYPES, MERGE_TYPES, NODE_TYPES
+from bagel.yamltext import YamlError, load_yaml, read_yaml_file
+from bolero_core.errors import brief
+from bolero_core.limits import MAX_ADDED_NODES, MAX_KERNELS, MAX_POPULATION_SIZE
 
-from .errors import SabreConfigError, close_matches
+from .errors import SabreConfigError
 
 __all__ = [
     "ATOMIC_ARITY",
@@ -54,6 +56,10 @@ def _opt(default: Any, doc: str, **check: Any) -> Any:
 
 def _rate(default: float, doc: str) -> Any:
     return _opt(default, doc, low=0.0, high=1.0)
+
+
+# sizes that cannot usefully exceed the population's (bolero_core.limits, docs/config.md)
+_POPULATION_LIMIT = {"high": MAX_POPULATION_SIZE, "limit": "MAX_POPULATION_SIZE"}
 
 
 @dataclass
@@ -116,13 +122,16 @@ class StructureConfig:
     protect_initial: bool = _opt(
         True, "remove/retype operators only touch genes SABRE added, not the initial graph's")
     allow_recurrent: bool = _opt(True, "add_edge may close cycles (unit delays) and self-loops")
-    max_added_nodes: int = _opt(32, "cap on the hidden nodes SABRE adds to one genome", low=0)
+    max_added_nodes: int = _opt(32, "cap on the hidden nodes SABRE adds to one genome", low=0,
+                                high=MAX_ADDED_NODES, limit="MAX_ADDED_NODES")
     kernel_amplitude: list[float] = _opt(
         [-0.1, 0.1], "range a new kernel's amplitude is drawn from", pair=True)
     kernel_width: list[float] = _opt(
         [0.03, 0.15], "range a new kernel's left and right widths are drawn from", pair=True)
-    min_kernels: int = _opt(1, "remove_kernel keeps at least this many kernels per joint", low=0)
-    max_kernels: int = _opt(6, "add_kernel adds up to this many kernels per joint", low=1)
+    min_kernels: int = _opt(1, "remove_kernel keeps at least this many kernels per joint", low=0,
+                            high=MAX_KERNELS, limit="MAX_KERNELS")
+    max_kernels: int = _opt(6, "add_kernel adds up to this many kernels per joint", low=1,
+                            high=MAX_KERNELS, limit="MAX_KERNELS")
 
 
 @dataclass
@@ -135,7 +144,8 @@ class SpeciationConfig:
     + parameter_coefficient * mean |delta p| / range`` over matching genes.
     """
 
-    target_species: int = _opt(4, "number of species the threshold is adapted to", low=1)
+    target_species: int = _opt(4, "number of species the threshold is adapted to", low=1,
+                               **_POPULATION_LIMIT)
     threshold: float = _opt(0.5, "initial compatibility threshold", low=0.0, strict=True)
     threshold_step: float = _opt(0.05, "change of the threshold per generation", low=0.0)
     threshold_min: float = _opt(0.01, "smallest threshold", low=0.0, strict=True)
@@ -144,19 +154,23 @@ class SpeciationConfig:
     parameter_coefficient: float = _opt(0.5, "weight of parameter differences", low=0.0)
     max_stagnation: int = _opt(
         15, "generations without improvement after which a species is removed", low=1)
-    species_elitism: int = _opt(1, "best species protected from stagnation removal", low=0)
+    species_elitism: int = _opt(1, "best species protected from stagnation removal", low=0,
+                                **_POPULATION_LIMIT)
 
 
 @dataclass
 class SelectionConfig:
     """Reproduction within a species. Fitness is minimised."""
 
-    elitism: int = _opt(2, "best members of each species copied unchanged", low=0)
-    tournament_size: int = _opt(3, "tournament size for parent selection", low=1)
+    elitism: int = _opt(2, "best members of each species copied unchanged", low=0,
+                        **_POPULATION_LIMIT)
+    tournament_size: int = _opt(3, "tournament size for parent selection", low=1,
+                                **_POPULATION_LIMIT)
     survival_threshold: float = _opt(
         0.2, "fraction of each species (the best) allowed to reproduce", low=0.0, high=1.0,
         strict=True)
-    min_species_size: int = _opt(2, "fewest offspring a surviving species gets", low=1)
+    min_species_size: int = _opt(2, "fewest offspring a surviving species gets", low=1,
+                                 **_POPULATION_LIMIT)
     reevaluate_elites: bool = _opt(False, "evaluate elites again (for noisy fitness)")
 
 
@@ -173,7 +187,7 @@ class SabreConfig:
     """All settings of a SABRE run (see ``docs/sabre.md``)."""
 
     seed: int = _opt(0, "seed of every random choice and every evaluation seed", low=0)
-    population_size: int = _opt(100, "individuals per generation", low=2)
+    population_size: int = _opt(100, "individuals per generation", low=2, **_POPULATION_LIMIT)
     max_evaluations: int | None = _opt(10000, "stop after this many evaluations", low=1)
     max_generations: int | None = _opt(None, "stop after this many generations", low=1)
     target_fitness: float | None = _opt(None, "stop once the best fitness is at most this")
@@ -187,7 +201,8 @@ class SabreConfig:
     recombination: str = _opt(
         "intermediate", "crossover of matching parameters: mean of the parents (intermediate) "
         "or either parent's value (discrete)", choices=("intermediate", "discrete"))
-    hall_of_fame_size: int = _opt(10, "best distinct individuals kept", low=1)
+    hall_of_fame_size: int = _opt(10, "best distinct individuals kept", low=1,
+                                  **_POPULATION_LIMIT)
     operators: OperatorRates = field(default_factory=OperatorRates)
     perturbation: PerturbationConfig = field(default_factory=PerturbationConfig)
     structure: StructureConfig = field(default_factory=StructureConfig)
@@ -217,26 +232,20 @@ def _cross_check(cfg: SabreConfig) -> None:
 
 # --- loading ----------------------------------------------------------------------------------
 
-def _key_lines(node: yaml.Node, prefix: str = "") -> dict[str, int]:
-    """Map dotted key paths of a composed YAML mapping to their 1-based lines."""
-    lines: dict[str, int] = {}
-    if isinstance(node, yaml.MappingNode):
-        for key_node, value_node in node.value:
-            path = f"{prefix}{key_node.value}"
-            lines[path] = key_node.start_mark.line + 1
-            lines.update(_key_lines(value_node, path + "."))
-    return lines
+#: Line of a key that came from the caller's overrides, not from the file: its error names
+#: no file, and the caller (who knows where the override was written) adds file and line.
+OVERRIDDEN = 0
 
 
 def _fail(msg: str, key: str, file: str | None, lines: dict[str, int]) -> typing.NoReturn:
-    line = lines.get(key)
-    while line is None and "." in key:
-        key_parent = key.rsplit(".", 1)[0]
-        line = lines.get(key_parent)
-        if line is not None:
-            break
-        key = key_parent
-    raise SabreConfigError(msg, key=key, file=file, line=line)
+    probe = key
+    while True:
+        line = lines.get(probe)
+        if line == OVERRIDDEN:
+            raise SabreConfigError(msg, key=key)
+        if line is not None or "." not in probe:
+            raise SabreConfigError(msg, key=key, file=file, line=line)
+        probe = probe.rsplit(".", 1)[0]
 
 
 def _is_number(value: Any) -> bool:
@@ -256,43 +265,45 @@ def _coerce(value: Any, hint: Any, meta: dict, key: str, file: str | None,
     origin = typing.get_origin(hint)
     if hint is bool:
         if not isinstance(value, bool):
-            _fail(f"expected true or false, got {value!r}", key, file, lines)
+            _fail(f"expected true or false, got {brief(value)}", key, file, lines)
         return value
     if hint is int:
         if isinstance(value, bool) or not (isinstance(value, int) or
                                            (isinstance(value, float) and value.is_integer())):
-            _fail(f"expected an integer, got {value!r}", key, file, lines)
+            _fail(f"expected an integer, got {brief(value)}", key, file, lines)
         value = int(value)
     elif hint is float:
         if not _is_number(value):
-            _fail(f"expected a number, got {value!r}", key, file, lines)
+            _fail(f"expected a number, got {brief(value)}", key, file, lines)
         value = float(value)
-        if math.isnan(value):
-            _fail("must not be NaN", key, file, lines)
+        if not math.isfinite(value):
+            _fail(f"must be a finite number, got {value!r}", key, file, lines)
     elif hint is str:
         if not isinstance(value, str):
-            _fail(f"expected a string, got {value!r}", key, file, lines)
+            _fail(f"expected a string, got {brief(value)}", key, file, lines)
         choices = meta.get("choices")
         if choices and value not in choices:
-            _fail(f"{value!r} is not one of {list(choices)}{close_matches(value, choices)}",
+            _fail(f"{brief(value)} is not one of {list(choices)}{did_you_mean(value, choices)}",
                   key, file, lines)
         return value
     elif origin is list:
         (item,) = typing.get_args(hint)
         if not isinstance(value, list):
-            _fail(f"expected a list, got {value!r}", key, file, lines)
+            _fail(f"expected a list, got {brief(value)}", key, file, lines)
         if item is str:
             choices = meta.get("choices", ())
             for v in value:
                 if not isinstance(v, str) or (choices and v not in choices):
-                    _fail(f"{v!r} is not one of {list(choices)}{close_matches(str(v), choices)}",
+                    _fail(f"{brief(v)} is not one of {list(choices)}"
+                          f"{did_you_mean(str(v), choices)}",
                           key, file, lines)
             if not value:
                 _fail("must not be empty", key, file, lines)
             return list(value)
         if meta.get("pair"):
-            if len(value) != 2 or not all(_is_number(v) for v in value):
-                _fail(f"expected [lower, upper], got {value!r}", key, file, lines)
+            if (len(value) != 2 or not all(_is_number(v) for v in value)
+                    or not all(math.isfinite(v) for v in value)):
+                _fail(f"expected finite [lower, upper], got {brief(value)}", key, file, lines)
             lo, hi = float(value[0]), float(value[1])
             if not lo <= hi:
                 _fail(f"lower {lo} exceeds upper {hi}", key, file, lines)
@@ -303,7 +314,9 @@ def _coerce(value: Any, hint: Any, meta: dict, key: str, file: str | None,
         op = ">" if meta.get("strict") else ">="
         _fail(f"must be {op} {low}, got {value!r}", key, file, lines)
     if high is not None and value > high:
-        _fail(f"must be <= {high}, got {value!r}", key, file, lines)
+        limit = meta.get("limit")
+        note = f" (the limit bolero_core.limits.{limit})" if limit else ""
+        _fail(f"must be <= {high}{note}, got {value!r}", key, file, lines)
     return value
 
 
@@ -319,16 +332,20 @@ def _build(cls: type, data: Any, prefix: str, file: str | None, lines: dict[str,
     for key, value in data.items():
         path = f"{prefix}{key}"
         if key not in fields:
-            _fail(f"unknown key{close_matches(str(key), fields)}; known keys: "
+            _fail(f"unknown key{did_you_mean(str(key), fields)}; known keys: "
                   f"{', '.join(fields)}", path, file, lines)
         hint = hints[key]
         if dataclasses.is_dataclass(hint):
             kwargs[key] = _build(hint, value, path + ".", file, lines)
         else:
             kwargs[key] = _coerce(value, hint, dict(fields[key].metadata), path, file, lines)
-    if cls is SabreConfig:
-        kwargs["source"] = file
-    return cls(**kwargs)
+    if cls is not SabreConfig:
+        return cls(**kwargs)
+    kwargs["source"] = file
+    try:
+        return cls(**kwargs)
+    except SabreConfigError as exc:  # a cross-check: name the key's own file and line
+        _fail(exc.reason, exc.key or "", file, lines)
 
 
 def config_from_dict(data: dict | None, file: str | None = None,
@@ -343,7 +360,8 @@ def config_from_dict(data: dict | None, file: str | None = None,
         File the mapping came from (named in errors; relative ``initial_graph``
         paths are resolved against its folder).
     lines : dict, optional
-        Dotted key path to line number, for error messages.
+        Dotted key path to line number, for error messages; :data:`OVERRIDDEN` marks a
+        key that did not come from ``file`` (its error then names no file).
 
     Raises
     ------
@@ -361,7 +379,9 @@ def load_config(path: str | Path, overrides: dict | None = None) -> SabreConfig:
     path : str or Path
         The configuration file.
     overrides : dict, optional
-        Keys that replace those of the file (sections are merged one level deep).
+        Keys that replace those of the file (sections are merged one level deep). An
+        error about one of them names no file (its ``file`` is None): the caller adds
+        where the override was written.
 
     Returns
     -------
@@ -370,33 +390,37 @@ def load_config(path: str | Path, overrides: dict | None = None) -> SabreConfig:
     Raises
     ------
     SabreConfigError
-        If the file cannot be read or parsed, or a key or value is wrong.
+        If the file cannot be read or parsed, is empty, or a key or value is wrong.
     """
-    path = Path(path)
+    shown = str(path)
     try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise SabreConfigError(f"cannot read the SABRE config: {exc.strerror}",
-                               file=str(path)) from exc
-    try:
-        node = yaml.compose(text, Loader=yaml.SafeLoader)
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        raise SabreConfigError(f"invalid YAML: {getattr(exc, 'problem', exc)}", file=str(path),
-                               line=None if mark is None else mark.line + 1) from exc
-    lines = _key_lines(node) if node is not None else {}
-    data = {} if data is None else data
+        data, key_lines = load_yaml(read_yaml_file(path, shown=shown), shown)
+    except YamlError as exc:  # one loader for every file (bagel.yamltext): safe and bounded
+        raise SabreConfigError(exc.problem, file=exc.source, line=exc.line) from None
+    if data is None:
+        raise SabreConfigError("the SABRE configuration is empty; write {} to take every "
+                               "default", file=shown, line=1)
+    if not isinstance(data, dict):
+        raise SabreConfigError(f"expected a mapping of SABRE keys, got {type(data).__name__}",
+                               file=shown, line=1)
+    lines = {".".join(str(k) for k in key): line for key, line in key_lines.items()}
     if overrides:
-        if not isinstance(data, dict):
-            raise SabreConfigError("expected a mapping at the top level", file=str(path))
         data = dict(data)
         for key, value in overrides.items():
             if isinstance(value, dict) and isinstance(data.get(key), dict):
                 data[key] = {**data[key], **value}
             else:
                 data[key] = value
-    return config_from_dict(data, file=str(path), lines=lines)
+            _mark_overridden(str(key), value, lines)
+    return config_from_dict(data, file=shown, lines=lines)
+
+
+def _mark_overridden(key: str, value: Any, lines: dict[str, int]) -> None:
+    """Mark ``key`` and every key under it as not written in the file (:data:`OVERRIDDEN`)."""
+    lines[key] = OVERRIDDEN
+    if isinstance(value, dict):
+        for sub, sub_value in value.items():
+            _mark_overridden(f"{key}.{sub}", sub_value, lines)
 
 
 def config_to_dict(cfg: SabreConfig) -> dict:

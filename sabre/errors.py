@@ -2,10 +2,7 @@
 
 from __future__ import annotations
 
-import difflib
-from collections.abc import Iterable
-
-__all__ = ["SabreError", "SabreConfigError", "CheckpointError", "close_matches"]
+__all__ = ["SabreError", "SabreConfigError", "CheckpointError"]
 
 
 class SabreError(ValueError):
@@ -30,6 +27,8 @@ class SabreConfigError(SabreError):
     ----------
     key, file, line
         As given; ``None`` when unknown.
+    reason : str
+        ``message`` alone, without file, line and key.
     """
 
     def __init__(
@@ -42,6 +41,7 @@ class SabreConfigError(SabreError):
         self.key = key
         self.file = file
         self.line = line
+        self.reason = message
         where = ""
         if file is not None:
             where = f"{file}:{line}: " if line is not None else f"{file}: "
@@ -67,10 +67,3 @@ class CheckpointError(SabreError):
         self.key = key
         self.damaged = damaged
 
-
-def close_matches(word: str, candidates: Iterable[str]) -> str:
-    """Return a " (did you mean ...?)" hint for a misspelt name, or an empty string."""
-    matches = difflib.get_close_matches(word, list(candidates), n=3, cutoff=0.6)
-    if not matches:
-        return ""
-    return " (did you mean " + ", ".join(repr(m) for m in matches) + "?)"

@@ -1,12 +1,14 @@
 # SABRE configuration for evolving the EASY4 CPG controller (the paper's GaussConfig/Sabre.yml).
 # Every key is optional; a missing key takes the default listed in docs/sabre.md.
-# A wrong key or value is an error naming this file, the line and the key.
+# A wrong key or value is an error naming this file, the line and the key; so is an empty file
+# (write {} to take every default).
 
 seed: 0                       # seeds every random choice and every evaluation seed
-population_size: 60           # individuals per generation
+population_size: 60           # individuals per generation (at most 10000: docs/config.md, Limits)
 max_evaluations: 6000         # stop after this many evaluations (null: no limit)
 max_generations: null         # stop after this many generations (null: no limit)
 target_fitness: null          # stop once the best fitness is at most this (fitness is minimised)
+max_stagnant_generations: null  # stop after this many generations without a lower best fitness
 initial_graph: easy4_cpg.yml  # next to this file, in the current folder, then the shipped graphs/
 fixed_structure: false        # true: mutate parameters only (for comparison with CMA-ES)
 initial_population: perturb   # perturb: start graph plus one perturbation; uniform: uniform in bounds

@@ -88,9 +88,9 @@ def test_wrong_keys_and_values_name_file_line_and_key(tmp_path, text, key, line,
 
 
 def test_invalid_yaml_and_missing_file_and_cross_checks(tmp_path):
-    with pytest.raises(SabreConfigError, match=r"sabre.yml:3: invalid YAML"):
+    with pytest.raises(SabreConfigError, match=r"sabre.yml:3: YAML syntax error"):
         load_config(write(tmp_path, "seed: 1\nspeciation: [1\n"))
-    with pytest.raises(SabreConfigError, match="cannot read"):
+    with pytest.raises(SabreConfigError, match="nope.yml: file not found"):
         load_config(tmp_path / "nope.yml")
     with pytest.raises(SabreConfigError, match="no stop criterion"):
         config_from_dict({"max_evaluations": None})
