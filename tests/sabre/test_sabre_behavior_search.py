@@ -7,6 +7,7 @@ import pytest
 from sabre_helpers import SignalEnvironment
 
 import bagel
+from bolero_core import registry
 from bolero_core.config import build_controller
 from bolero_core.registry import lookup
 from sabre import SabreBehaviorSearch, SabreConfigError, SabreError
@@ -34,7 +35,10 @@ def test_both_spellings_are_registered():
     assert lookup("sabre_behaivor_search") is SabreBehaviorSearch
 
 
-def test_controller_drives_sabre_from_a_listing_2_config(run_dir):
+def test_controller_drives_sabre_from_a_listing_2_config(run_dir, monkeypatch):
+    # the test environment is not registered: allow its module explicitly (docs/config.md)
+    monkeypatch.setattr(registry, "_ALLOWED", set())
+    registry.allow_package("sabre_helpers")
     (run_dir / "learn.yml").write_text(
         "BehaviorSearch:\n"
         "  type: sabre_behaivor_search\n"
