@@ -37,9 +37,10 @@ from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from bagel.errors import did_you_mean
+from bagel.yamltext import YamlError, load_yaml_file
+from bolero_core.errors import brief
+from bolero_core.limits import MAX_EPISODE_STEPS
 
 from .errors import EnvConfigError
 
@@ -178,10 +179,12 @@ class EnvConfig:
                 continue
             if key == "BagelGraphFitness":
                 raise EnvConfigError(f"{where(key)}BagelGraphFitness is not supported: the paper's "
-                                     "fitness is built in (locomotion_env.fitness); remove the key")
+                                     "fitness is built in (locomotion_env.fitness); remove the key",
+                                     key=key)
             if key not in CONFIG_KEYS:
-                raise EnvConfigError(f"{where(key)}unknown environment key {key!r}"
-                                     f"{did_you_mean(str(key), list(CONFIG_KEYS) + list(_IGNORED_KEYS))}")
+                raise EnvConfigError(f"{where(key)}unknown environment key {brief(key)}"
+                                     f"{did_you_mean(str(key), list(CONFIG_KEYS) + list(_IGNORED_KEYS))}",
+                                     key=str(key))
             name = CONFIG_KEYS[key]
             if name == "feet":
                 value = _parse_feet(value, where(key))
@@ -217,22 +220,30 @@ _KEY_OF = {name: key for key, name in CONFIG_KEYS.items()}
 def _prefix(source: str | None, line: int | None) -> str:
     if source is None:
         return ""
-    return f"{source}, line {line}: " if line else f"{source}: "
+    return f"{source}:{line}: " if line else f"{source}: "
+
+
+def _fail(where, name: str, message: str) -> EnvConfigError:
+    """The error about field ``name``: ``file:line: Key: message`` (``key`` set to ``Key``)."""
+    key = _KEY_OF[name]
+    return EnvConfigError(f"{where(name)}{key}: {message}", key=key)
 
 
 def _parse_feet(value: Any, where: str) -> tuple[str, ...]:
+    key = "FeetNodeNames"
     if isinstance(value, str) or not isinstance(value, list | tuple):
-        raise EnvConfigError(f"{where}FeetNodeNames: expected a list of foot geom names, got {value!r}")
+        raise EnvConfigError(f"{where}{key}: expected a list of foot geom names, got {brief(value)}",
+                             key=key)
     names = []
     for item in value:
         if isinstance(item, Mapping):
             extra = set(item) - {"name"}
             if "name" not in item or extra:
-                raise EnvConfigError(f"{where}FeetNodeNames: an entry must be a name or "
-                                     f"{{name: ...}}, got {dict(item)!r}")
+                raise EnvConfigError(f"{where}{key}: an entry must be a name or {{name: ...}}, "
+                                     f"got {brief(dict(item))}", key=key)
             item = item["name"]
         if not isinstance(item, str) or not item:
-            raise EnvConfigError(f"{where}FeetNodeNames: expected geom names, got {item!r}")
+            raise EnvConfigError(f"{where}{key}: expected geom names, got {brief(item)}", key=key)
         names.append(item)
     return tuple(names)
 
@@ -242,9 +253,9 @@ def _number(cfg: EnvConfig, name: str, where, *, positive: bool = False, allow_n
     if value is None and allow_none:
         return
     if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
-        raise EnvConfigError(f"{where(name)}{_KEY_OF[name]}: expected a number, got {value!r}")
+        raise _fail(where, name, f"expected a number, got {brief(value)}")
     if positive and value <= 0:
-        raise EnvConfigError(f"{where(name)}{_KEY_OF[name]}: must be positive, got {value!r}")
+        raise _fail(where, name, f"must be positive, got {value!r}")
     object.__setattr__(cfg, name, float(value))
 
 
@@ -255,28 +266,36 @@ def _validate(cfg: EnvConfig, where) -> None:
     _number(cfg, "start_pose_noise", where)
     _number(cfg, "foot_pos_z", where, allow_none=True)
     if cfg.countdown_ms < 0 or cfg.countdown_ms >= cfg.max_time_ms:
-        raise EnvConfigError(f"{where('countdown_ms')}EvaluationCountdown: must be in [0, MaxTime), "
-                             f"got {cfg.countdown_ms:g} with MaxTime {cfg.max_time_ms:g}")
+        raise _fail(where, "countdown_ms", f"must be in [0, MaxTime), got {cfg.countdown_ms:g} "
+                                           f"with MaxTime {cfg.max_time_ms:g}")
     if cfg.start_pose_noise < 0:
-        raise EnvConfigError(f"{where('start_pose_noise')}StartPoseNoise: must be >= 0, "
-                             f"got {cfg.start_pose_noise:g}")
+        raise _fail(where, "start_pose_noise", f"must be >= 0, got {cfg.start_pose_noise:g}")
+    steps = cfg.max_time_ms / cfg.timestep_ms
+    if steps > MAX_EPISODE_STEPS:
+        # blame the step when the time alone would fit at the default step
+        name = ("timestep_ms" if cfg.max_time_ms <= MAX_EPISODE_STEPS * EnvConfig.timestep_ms
+                else "max_time_ms")
+        raise _fail(where, name, f"an episode of {cfg.max_time_ms:g} ms at PhysicsTimestep "
+                                 f"{cfg.timestep_ms:g} ms is {steps:.3g} physics steps, more than "
+                                 f"the limit of {MAX_EPISODE_STEPS} "
+                                 "(bolero_core.limits.MAX_EPISODE_STEPS)")
     ratio = cfg.control_period_ms / cfg.timestep_ms
     if ratio < 1 - 1e-9 or abs(ratio - round(ratio)) > 1e-9:
-        raise EnvConfigError(f"{where('control_period_ms')}ControlPeriod: must be a whole multiple of "
-                             f"PhysicsTimestep ({cfg.timestep_ms:g} ms), got {cfg.control_period_ms:g} ms")
+        raise _fail(where, "control_period_ms", f"must be a whole multiple of PhysicsTimestep "
+                                                f"({cfg.timestep_ms:g} ms), got "
+                                                f"{cfg.control_period_ms:g} ms")
     countdown = cfg.countdown_ms / cfg.timestep_ms
     if abs(countdown - round(countdown)) > 1e-9:
-        raise EnvConfigError(f"{where('countdown_ms')}EvaluationCountdown: must be a whole multiple of "
-                             f"PhysicsTimestep ({cfg.timestep_ms:g} ms), got {cfg.countdown_ms:g} ms")
+        raise _fail(where, "countdown_ms", f"must be a whole multiple of PhysicsTimestep "
+                                           f"({cfg.timestep_ms:g} ms), got {cfg.countdown_ms:g} ms")
     feet = cfg.feet
     if isinstance(feet, list):
         feet = tuple(feet)
         object.__setattr__(cfg, "feet", feet)
     if not isinstance(feet, tuple) or not feet or not all(isinstance(f, str) and f for f in feet):
-        raise EnvConfigError(f"{where('feet')}FeetNodeNames: expected a non-empty list of geom names, "
-                             f"got {feet!r}")
+        raise _fail(where, "feet", f"expected a non-empty list of geom names, got {brief(feet)}")
     if len(set(feet)) != len(feet):
-        raise EnvConfigError(f"{where('feet')}FeetNodeNames: names repeat in {list(feet)!r}")
+        raise _fail(where, "feet", f"names repeat in {brief(list(feet))}")
     for name, allow_none in (("robot_scene", False), ("ground_scene", True), ("evaluation_body", False)):
         value = getattr(cfg, name)
         if value is None and allow_none:
@@ -285,43 +304,44 @@ def _validate(cfg: EnvConfig, where) -> None:
             value = str(value)
             object.__setattr__(cfg, name, value)
         if not isinstance(value, str) or not value:
-            raise EnvConfigError(f"{where(name)}{_KEY_OF[name]}: expected a non-empty string, got {value!r}")
+            raise _fail(where, name, f"expected a non-empty string, got {brief(value)}")
 
 
 def load_env_config(path: str | Path) -> EnvConfig:
     """Read an environment configuration from a YAML file.
 
     The file holds the keys of the module docstring, either at the top level or under
-    an ``Environment:`` section (a whole BOLeRo configuration as in Listing 2).
+    an ``Environment:`` section (a whole BOLeRo configuration as in Listing 2). It is
+    read by the project's one YAML loader (:mod:`bagel.yamltext`: safe, bounded, duplicate
+    keys rejected).
 
     Raises
     ------
     EnvConfigError
-        For a YAML syntax error, an unknown key or a bad value (file, line and key named).
+        For a file that cannot be read, a YAML error, an empty file, an unknown key or a bad
+        value (``file:line: Key: problem``).
     """
-    path = Path(path)
-    text = path.read_text(encoding="utf-8")
+    shown = str(path)
     try:
-        root = yaml.compose(text, Loader=yaml.SafeLoader)
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        line = f", line {mark.line + 1}" if mark is not None else ""
-        problem = getattr(exc, "problem", None) or str(exc)
-        raise EnvConfigError(f"{path}{line}: invalid YAML: {problem}") from None
+        data, key_lines = load_yaml_file(path, shown=shown)
+    except YamlError as exc:
+        raise EnvConfigError(str(exc)) from None
     if data is None:
-        return EnvConfig.from_mapping({}, source=str(path))
-    if not isinstance(data, dict) or not isinstance(root, yaml.MappingNode):
-        raise EnvConfigError(f"{path}: expected a mapping of environment keys")
-    lines = {str(k.value): k.start_mark.line + 1 for k, _ in root.value}
+        raise EnvConfigError(f"{shown}:1: the environment configuration is empty; write {{}} "
+                             "to take every default")
+    if not isinstance(data, dict):
+        raise EnvConfigError(f"{shown}:1: expected a mapping of environment keys, "
+                             f"got {type(data).__name__}")
+    prefix: tuple = ()
     if "Environment" in data:
-        section = data["Environment"]
-        node = next(v for k, v in root.value if k.value == "Environment")
-        if not isinstance(section, dict) or not isinstance(node, yaml.MappingNode):
-            raise EnvConfigError(f"{path}, line {lines['Environment']}: Environment: expected a mapping")
-        data = section
-        lines = {str(k.value): k.start_mark.line + 1 for k, _ in node.value}
-    return EnvConfig.from_mapping(data, source=str(path), lines=lines)
+        prefix = ("Environment",)
+        data = data["Environment"]
+        if not isinstance(data, dict):
+            raise EnvConfigError(f"{shown}:{key_lines[prefix]}: Environment: expected a mapping, "
+                                 f"got {type(data).__name__}", key="Environment")
+    lines = {path_[-1]: line for path_, line in key_lines.items()
+             if len(path_) == len(prefix) + 1 and path_[:len(prefix)] == prefix}
+    return EnvConfig.from_mapping(data, source=shown, lines=lines)
 
 
 def resolve_scene_path(name: str, config: EnvConfig, key: str) -> Path:

@@ -20,7 +20,25 @@ class LocomotionError(ValueError):
 
 
 class EnvConfigError(LocomotionError):
-    """A configuration key or value is wrong; the message names the key (and file and line)."""
+    """A configuration key or value is wrong; the message names the key (and file and line).
+
+    Parameters
+    ----------
+    message : str
+        The whole message.
+    key : str, optional
+        The CamelCase key at fault (``"MaxTime"``), so that a caller that knows where the
+        key was written (a learning configuration) can name that file and line.
+
+    Attributes
+    ----------
+    key : str or None
+        As given.
+    """
+
+    def __init__(self, message: str, key: str | None = None) -> None:
+        super().__init__(message)
+        self.key = key
 
 
 class RobotModelError(LocomotionError):

@@ -157,7 +157,7 @@ def test_errors_are_one_line(capsys, tmp_path):
     bad = tmp_path / "bad.yml"
     bad.write_text("Environment:\n  type: locomotion_environment\n  MaxTimee: 3\n")
     code, _, err = run_cli(capsys, "evolve", "--config", bad, "--out", tmp_path / "x")
-    assert code == 2 and "line 3" in err and "MaxTimee" in err
+    assert code == 2 and f"{bad}:3: unknown environment key 'MaxTimee'" in err
     assert len(err.strip().splitlines()) == 1
 
 

@@ -38,10 +38,10 @@ def test_config_errors_name_the_key(values, match):
 def test_config_file_errors_name_file_line_and_key(tmp_path):
     path = tmp_path / "env.yml"
     path.write_text("MaxTime: 3000\nEvaluationCountdown: 500\nFootPosZZ: 0.07\n")
-    with pytest.raises(EnvConfigError, match=r"env\.yml, line 3: unknown environment key 'FootPosZZ'"):
+    with pytest.raises(EnvConfigError, match=r"env\.yml:3: unknown environment key 'FootPosZZ'"):
         le.load_env_config(path)
     path.write_text("MaxTime: [1\n")
-    with pytest.raises(EnvConfigError, match=r"env\.yml, line 2: invalid YAML"):
+    with pytest.raises(EnvConfigError, match=r"env\.yml:2: YAML syntax error"):
         le.load_env_config(path)
 
 
