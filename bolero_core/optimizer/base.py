@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
+from typing import Any
 
 import numpy as np
 
@@ -27,6 +28,15 @@ class Optimizer(ABC):
     @abstractmethod
     def is_behavior_learning_done(self) -> bool:
         """True when a stop criterion holds."""
+
+    def stop(self) -> dict[str, Any]:
+        """The stop criteria that hold now, pycma style: criterion -> its threshold.
+
+        Empty while the search goes on. This default has none (the budget decides);
+        an optimizer with criteria of its own overrides it (CMA-ES forwards pycma's),
+        and its :meth:`is_behavior_learning_done` is ``bool(self.stop())``.
+        """
+        return {}
 
     @abstractmethod
     def get_best_parameters(self) -> np.ndarray:
@@ -63,6 +73,10 @@ class ContextualOptimizer(ABC):
     @abstractmethod
     def is_behavior_learning_done(self) -> bool:
         """True when a stop criterion holds."""
+
+    def stop(self) -> dict[str, Any]:
+        """The stop criteria that hold now (see :meth:`Optimizer.stop`); none by default."""
+        return {}
 
 
 class BatchOptimizerMixin:
