@@ -3,8 +3,8 @@
 Every value slot of the :class:`bagel.plan.Plan` is a row of one preallocated array of
 shape (n_slots, batch); a step is straight-line code calling one numpy ufunc per arithmetic
 operation with a preallocated ``out`` buffer, so no array is allocated inside a step
-(transcendental functions and the median are :mod:`bagel.libm`'s, the C library's and
-c_bagel's, so each instance computes exactly what the single-instance code computes).
+(transcendental functions and the median follow :mod:`bagel.libm`, the C library and
+c_bagel, so each instance computes what the single-instance code computes).
 Operations whose value cannot change between steps (:mod:`bagel.dataflow`) are computed by
 the same ufuncs when the step function is built (after each parameter change).
 Delays need no copies: a slot read before its writer runs still holds the previous step's
@@ -18,7 +18,7 @@ from __future__ import annotations
 import numpy as np
 
 from .dataflow import analyse
-from .libm import VECTOR, into, median_columns
+from .libm import batch_function, median_columns
 from .nodetypes import EPSILON, SIGMOID_SLOPE
 from .plan import OpPlan, Plan, PortPlan
 
@@ -28,12 +28,11 @@ _UFUNCS = {
     "_mul": np.multiply, "_add": np.add, "_div": np.divide, "_less": np.less,
     "_greater": np.greater, "_not": np.logical_not, "_fabs": np.fabs, "_sqrt": np.sqrt,
     "_copy": np.copyto, "_median": median_columns, "_where": np.where, "_fmod": np.fmod,
-    # the C library's functions, as the single-instance back-end and c_bagel (bagel.libm)
-    "_exp": into(VECTOR["EXP"]), "_sin": into(VECTOR["SIN"]), "_cos": into(VECTOR["COS"]),
-    "_tan": into(VECTOR["TAN"]), "_asin": into(VECTOR["ASIN"]), "_acos": into(VECTOR["ACOS"]),
-    "_tanh": into(VECTOR["TANH"]), "_atan2": into(VECTOR["ATAN2"]),
     "_pow": np.float_power,  # the C library's pow (numpy's power has its own SIMD code)
 }
+# the C library's results, as the single-instance back-end and c_bagel (bagel.libm)
+_LIBM = {"_exp": "EXP", "_sin": "SIN", "_cos": "COS", "_tan": "TAN", "_asin": "ASIN",
+         "_acos": "ACOS", "_tanh": "TANH", "_atan2": "ATAN2"}
 _UNARY = {"SIN": "_sin", "COS": "_cos", "TAN": "_tan", "ASIN": "_asin", "ACOS": "_acos",
           "TANH": "_tanh", "SQRT": "_sqrt", "ABS": "_fabs"}
 _BINARY = {"ATAN2": "_atan2", "POW": "_pow", "MOD": "_fmod"}
@@ -284,6 +283,7 @@ class BatchCode:
     def __init__(self, plan: Plan) -> None:
         self.source, self.extern_ops = generate_batch_source(plan)
         namespace = dict(_UFUNCS)
+        namespace.update({k: batch_function(name) for k, name in _LIBM.items()})
         namespace["__builtins__"] = {}
         exec(compile(self.source, "<bagel compiled batch graph>", "exec"), namespace)  # noqa: S102
         self.make = namespace["_make"]

@@ -3,10 +3,14 @@
 c_bagel calls the C library (``sin``, ``tanh``, ``exp``, ...) on every value. Python's
 :mod:`math` calls the same functions, so the single-instance code agrees with c_bagel bit for
 bit. numpy brings its own implementations of some of them (``np.tanh`` differs from the C
-library's in the last bit for about a quarter of all inputs here, and on CPUs with AVX-512
-other functions may too), and in a chaotic loop one ulp grows. So every back-end computes
-sin, cos, tan, asin, acos, tanh, atan2 and exp through :mod:`math`, element by element
-(:func:`elementwise`): a few microseconds per node for a batch of a hundred.
+library's in the last bit for about a quarter of all inputs on x86-64 Linux, and on CPUs with
+AVX-512 other functions may too), and in a chaotic loop one ulp grows. So the reference
+interpreter and the runs of many steps compute sin, cos, tan, asin, acos, tanh, atan2 and exp
+through :mod:`math`, element by element (:func:`elementwise`, about ten times numpy's cost).
+The batched step, where that cost would show, uses numpy's function where it gave the C
+library's result on 4096 probe values of its domain and the C library's otherwise
+(:func:`batch_function`: here tanh only); a numpy function that differs more rarely than the
+probe can see would make the batched step differ in the last bit there.
 ``numpy.float_power`` runs the C library's ``pow``; ``+ - * /``, ``sqrt``, ``fabs`` and
 ``fmod`` are exact in any correct implementation.
 
@@ -24,7 +28,8 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
-__all__ = ["guard", "exp_c", "elementwise", "VECTOR", "c_median", "median_columns", "into"]
+__all__ = ["guard", "exp_c", "elementwise", "VECTOR", "c_median", "median_columns", "into",
+           "batch_function"]
 
 _ERRORS = (ValueError, ZeroDivisionError, OverflowError)
 
@@ -90,6 +95,32 @@ def into(f: Callable):
         return out
 
     return g
+
+
+_NUMPY = {"SIN": np.sin, "COS": np.cos, "TAN": np.tan, "ASIN": np.arcsin, "ACOS": np.arccos,
+          "TANH": np.tanh, "ATAN2": np.arctan2, "EXP": np.exp}
+_DOMAIN = {"ASIN": 1.0, "ACOS": 1.0, "TANH": 5.0, "EXP": 30.0, "ATAN2": 5.0}
+_AGREES: dict[str, bool] = {}
+
+
+def _numpy_agrees(name: str) -> bool:
+    """Whether numpy's ``name`` gave the C library's result on all of 4096 probe values."""
+    if name not in _AGREES:
+        rng = np.random.default_rng(20260)  # fixed: the same probe in every process
+        bound = _DOMAIN.get(name, 10.0)
+        args = [rng.uniform(-bound, bound, 4096) for _ in range(2 if name == "ATAN2" else 1)]
+        with np.errstate(all="ignore"):
+            ours = _NUMPY[name](*args)
+        theirs = VECTOR[name](*args)
+        _AGREES[name] = bool((ours.view(np.int64) == theirs.view(np.int64)).all())
+    return _AGREES[name]
+
+
+def batch_function(name: str) -> Callable:
+    """For the batched step: ``f(*args, out)`` computing function ``name`` (SIN, ..., EXP)
+    with numpy's ufunc if it agrees with the C library (:func:`_numpy_agrees`), else with
+    the C library element by element."""
+    return _NUMPY[name] if _numpy_agrees(name) else into(VECTOR[name])
 
 
 def _select(a: list[float], k: int) -> float:

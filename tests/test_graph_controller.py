@@ -17,12 +17,12 @@ FEEDBACK = """
 nodes:
 - {id: 1, type: INPUT, name: fl_knee_pos}
 - {id: 2, type: INPUT, name: gain}
-- {id: 3, type: PIPE, name: p, inputs: [{name: in1, type: PRODUCT, bias: -1.0}]}
+- {id: 3, type: PIPE, name: p, inputs: [{name: in1, type: PRODUCT, bias: -1.0, default: 0}]}
 - {id: 4, type: OUTPUT, name: fl_knee}
 edges:
-- {fromNodeId: 1, toNodeId: 3}
-- {fromNodeId: 2, toNodeId: 3}
-- {fromNodeId: 3, toNodeId: 4}
+- {fromNodeId: 1, toNodeId: 3, weight: 1}
+- {fromNodeId: 2, toNodeId: 3, weight: 1}
+- {fromNodeId: 3, toNodeId: 4, weight: 1}
 """
 
 

@@ -7,7 +7,7 @@ nodes:
   - {name: b, type: PIPE}
   - {name: y, type: OUTPUT}
 edges:
-  - {fromNode: b, toNode: a}
-  - {fromNode: a, toNode: b}
-  - {fromNode: x, toNode: a}
-  - {fromNode: b, toNode: y}
+  - {fromNode: b, toNode: a, weight: 1}
+  - {fromNode: a, toNode: b, weight: 1}
+  - {fromNode: x, toNode: a, weight: 1}
+  - {fromNode: b, toNode: y, weight: 1}

@@ -1,7 +1,9 @@
 # yaml-language-server: $schema=../../bagel/graph.schema.json
 # Two instances of sine_oscillator.yml (each SUBGRAPH node has its own clock):
 # the right leg gets the negated amplitude, so the legs move in anti-phase.
-# The child's INPUT/OUTPUT names (amplitude, y) are the SUBGRAPH node's ports.
+# The child's INPUT/OUTPUT node names (amplitude, y) name the SUBGRAPH node's ports;
+# c_bagel names them by the child's port names (in1, out1) unless the inputs:/outputs:
+# lists below name them, as they do here, so both read the edges alike.
 nodes:
   - name: amplitude
     type: INPUT
@@ -10,11 +12,15 @@ nodes:
     subgraph_name: sine_oscillator.yml
     inputs:
       - {name: amplitude, type: SUM, bias: 0.0, default: 0.0}
+    outputs:
+      - {name: y}
   - name: right_osc
     type: SUBGRAPH
     subgraph_name: sine_oscillator.yml
     inputs:
       - {name: amplitude, type: SUM, bias: 0.0, default: 0.0}
+    outputs:
+      - {name: y}
   - name: left
     type: OUTPUT
   - name: right
