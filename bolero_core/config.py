@@ -28,17 +28,16 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from bagel.errors import did_you_mean
+from bagel.yamltext import YamlError, load_yaml, read_yaml_file
 
 from .behavior_search.base import BehaviorSearch, ContextualBehaviorSearch
 from .controller import (
     CONTEXTUAL_OPTIONS,
-    CONTROLLER_ALIASES,
     CONTROLLER_OPTIONS,
     ContextualController,
     Controller,
+    canonical_options,
 )
 from .environment.base import Environment
 from .errors import BoleroError, ConfigError, RegistryError
@@ -92,11 +91,12 @@ class LoadedConfig:
         """``file:line: `` of ``path`` (of its closest parent with a line), or ``''``."""
         if self.source is None:
             return ""
+        shown = _shown(self.source)
         for n in range(len(path), 0, -1):
             line = self.lines.get(tuple(path[:n]))
             if line is not None:
-                return f"{self.source.name}:{line}: "
-        return f"{self.source.name}: "
+                return f"{shown}:{line}: "
+        return f"{shown}: "
 
     def where(self, path: tuple) -> str:
         """``file:line: Section.sub: `` prefix of an error about the key at ``path``."""
@@ -104,46 +104,32 @@ class LoadedConfig:
         return f"{self.location(path)}{section}: "
 
 
-def _record_lines(node: yaml.Node, path: tuple, lines: dict[tuple, int]) -> None:
-    if isinstance(node, yaml.MappingNode):
-        for key_node, value_node in node.value:
-            key = key_node.value
-            lines[path + (key,)] = key_node.start_mark.line + 1
-            _record_lines(value_node, path + (key,), lines)
-    elif isinstance(node, yaml.SequenceNode):
-        for i, item in enumerate(node.value):
-            lines[path + (i,)] = item.start_mark.line + 1
-            _record_lines(item, path + (i,), lines)
+def _shown(source: Path) -> str:
+    """How errors name a configuration: the path as given (``<string>`` for a string)."""
+    return source.name if source.name.startswith("<") else str(source)
 
 
 def load(path: str | Path) -> LoadedConfig:
-    """Read a YAML configuration (safe loader) and the line of every key.
+    """Read a YAML configuration and the line of every key.
 
     Raises
     ------
     ConfigError
-        If the file is missing, is not valid YAML or is not a mapping.
+        If the file cannot be read, is not valid YAML, is empty or is not a mapping
+        (the one loader :mod:`bagel.yamltext`: no tags, no duplicate keys, bounded size).
     """
     path = Path(path)
-    if not path.is_file():
-        raise ConfigError(f"{path}: configuration file does not exist")
-    text = path.read_text(encoding="utf-8")
+    shown = _shown(path)
     try:
-        node = yaml.compose(text, Loader=yaml.SafeLoader)
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        line = f":{mark.line + 1}" if mark is not None else ""
-        problem = getattr(exc, "problem", None) or str(exc)
-        raise ConfigError(f"{path.name}{line}: invalid YAML: {problem}") from exc
+        data, lines = load_yaml(read_yaml_file(path, shown=str(path)), shown)
+    except YamlError as exc:
+        raise ConfigError(str(exc)) from None
     if data is None:
-        data = {}
+        raise ConfigError(f"{shown}:1: the configuration is empty; it needs sections such as "
+                          "'Environment:' and 'BehaviorSearch:'")
     if not isinstance(data, Mapping):
-        raise ConfigError(f"{path.name}:1: a configuration must be a mapping of sections, "
+        raise ConfigError(f"{shown}:1: a configuration must be a mapping of sections, "
                           f"got {type(data).__name__}")
-    lines: dict[tuple, int] = {}
-    if node is not None:
-        _record_lines(node, (), lines)
     return LoadedConfig(dict(data), path, lines)
 
 
@@ -195,17 +181,10 @@ def _check_controller_section(value: Any, loaded: LoadedConfig) -> dict:
     if not isinstance(value, Mapping):
         raise ConfigError(f"{loaded.where(('Controller', ''))}expected a mapping of options, got "
                           f"{type(value).__name__}")
-    known = {**CONTROLLER_OPTIONS, **CONTEXTUAL_OPTIONS}
-    seen: dict[str, str] = {}
-    for key in value:
-        name = CONTROLLER_ALIASES.get(key, key)
-        where = loaded.where(("Controller", key))
-        if name not in known:
-            candidates = list(known) + list(CONTROLLER_ALIASES)
-            raise ConfigError(f"{where}unknown key {key!r}{did_you_mean(str(key), candidates)}")
-        if name in seen:
-            raise ConfigError(f"{where}{key!r} sets {name!r} a second time (also {seen[name]!r})")
-        seen[name] = key
+    try:  # names and values, checked where the controller's options are defined
+        canonical_options(value, contextual=True)
+    except ConfigError as exc:
+        raise ConfigError(f"{loaded.location(('Controller', exc.key))}{exc}") from None
     return dict(value)
 
 
@@ -234,8 +213,24 @@ def _build_component(spec: Mapping, path: tuple, loaded: LoadedConfig) -> Any:
     try:
         return factory(**kwargs)
     except (BoleroError, ValueError, TypeError) as exc:
-        raise ConfigError(f"{loaded.where(path + ('type',))}cannot build {type_name!r}: "
-                          f"{exc}") from exc
+        raise _constructor_error(exc, type_name, path, loaded) from exc
+
+
+def _constructor_error(exc: Exception, type_name: str, path: tuple,
+                       loaded: LoadedConfig) -> ConfigError:
+    """The error of a component's constructor, at the file and line it concerns.
+
+    An error that names a file of its own (a component's ``ConfigFile``) keeps it; one that
+    names a ``key`` of the component's arguments (``exc.key``, dotted for nested keys) is
+    placed at that key's line of this configuration.
+    """
+    if getattr(exc, "file", None) is not None:
+        return ConfigError(str(exc))
+    key = getattr(exc, "key", None)
+    if isinstance(key, str) and key:
+        section = ".".join(str(p) for p in path)
+        return ConfigError(f"{loaded.location(path + tuple(key.split('.')))}{section}: {exc}")
+    return ConfigError(f"{loaded.where(path + ('type',))}cannot build {type_name!r}: {exc}")
 
 
 def _check_arguments(factory, type_name: str, kwargs: dict, path: tuple,

@@ -10,6 +10,8 @@ from types import ModuleType
 import numpy as np
 import yaml
 
+from bagel.yamltext import YamlError, load_yaml_file
+
 from ..errors import BoleroError
 from .validation import check_meta_parameter_keys, check_vector
 
@@ -199,11 +201,14 @@ def write_yaml(filename: str | Path, content: dict) -> None:
 
 
 def read_yaml(filename: str | Path, required: tuple[str, ...]) -> dict:
-    """Read a YAML mapping and check that it has the ``required`` keys."""
-    with open(filename) as f:
-        content = yaml.safe_load(f)
+    """Read a YAML mapping (the project's one loader, :mod:`bagel.yamltext`) and check that
+    it has the ``required`` keys."""
+    try:
+        content, _lines = load_yaml_file(filename)
+    except YamlError as exc:
+        raise BoleroError(str(exc)) from None
     if not isinstance(content, dict):
-        raise BoleroError(f"{filename}: expected a YAML mapping, got {type(content).__name__}")
+        raise BoleroError(f"{filename}:1: expected a YAML mapping, got {type(content).__name__}")
     missing = [key for key in required if key not in content]
     if missing:
         raise BoleroError(f"{filename}: missing keys {missing}")

@@ -129,7 +129,7 @@ def test_config_dir_is_given_to_components_that_ask(tmp_path):
     ("Environment:\n  type: set_context\n",
      r"learning\.yml:2: Environment: 'set_context' needs 'contextual_environment', 'context'"),
     ("Environment:\n  type: objective_function\n  n_params: [1, 2\n",
-     r"learning\.yml:4: invalid YAML"),
+     r"learning\.yml:4: YAML syntax error"),
     ("Environment:\n  type: 3\n", r"learning\.yml:2: Environment: 'type' must be a component"),
     ("- just a list\n", r"learning\.yml:1: a configuration must be a mapping"),
     ("Controller:\n  MaxEvaluations: 3\n  n_episodes: 4\n",
@@ -152,7 +152,7 @@ def test_constructor_errors_are_config_errors(tmp_path):
     missing = write(tmp_path, "Controller:\n  n_episodes: 3\n", "no_env.yml")
     with pytest.raises(ConfigError, match="no_env.yml: section 'Environment' is missing"):
         build_controller(missing)
-    with pytest.raises(ConfigError, match="does not exist"):
+    with pytest.raises(ConfigError, match="nope.yml: file not found"):
         load(tmp_path / "nope.yml")
 
 

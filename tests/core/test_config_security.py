@@ -10,22 +10,24 @@ import textwrap
 
 import pytest
 
-from bolero_app.cli import main
 from bolero_core import registry
 from bolero_core.config import from_dict
 from bolero_core.environment.objective_functions import ObjectiveFunction
 from bolero_core.errors import ConfigError, RegistryError
 
 
-def cli_error(capsys, *args: str) -> str:
-    """Run ``bolero ARGS``; check exit 2 and exactly one line of output, and return it."""
-    with pytest.raises(SystemExit) as exit_info:
-        main(list(args))
-    captured = capsys.readouterr()
-    assert exit_info.value.code == 2, captured.err
-    lines = (captured.out + captured.err).strip().splitlines()
-    assert len(lines) == 1, lines
-    return lines[0]
+@pytest.fixture
+def cli_error(cli):
+    """``cli_error(*args)``: run ``bolero ARGS``, check exit status 2 and exactly one line of
+    output, and return that line."""
+    def run(*args) -> str:
+        code, out, err = cli(*args)
+        assert code == 2, err
+        lines = (out + err).strip().splitlines()
+        assert len(lines) == 1, lines
+        return lines[0]
+
+    return run
 
 
 def test_os_system_in_a_config_does_not_run(tmp_path):
@@ -60,11 +62,11 @@ def test_os_system_in_a_config_does_not_run(tmp_path):
     ("cmaes_optimizer", r"'cmaes_optimizer' \(CMAESOptimizer\) is an Optimizer, not an Environment"),
     ("bolero_core.no_such_module.Thing", "cannot import module 'bolero_core.no_such_module'"),
 ])
-def test_what_a_type_may_not_name(tmp_path, capsys, type_name, message):
+def test_what_a_type_may_not_name(tmp_path, cli_error, type_name, message):
     config = tmp_path / "learning.yml"
     config.write_text(f"Environment:\n  type: {type_name!r}\n")
-    line = cli_error(capsys, "run", str(config), "--out", str(tmp_path / "out"))
-    assert line.startswith("error: learning.yml:2: Environment: ")
+    line = cli_error("run", config, "--out", tmp_path / "out")
+    assert line.startswith(f"error: {config}:2: Environment: ")
     assert re.search(message, line), line
 
 
@@ -120,16 +122,15 @@ def test_a_package_that_is_not_allowed_is_never_imported(side_effect_package):
     assert not side_effect_package.exists()
 
 
-def test_an_allowed_package_builds_its_interface_classes(side_effect_package, tmp_path, capsys):
+def test_an_allowed_package_builds_its_interface_classes(side_effect_package, tmp_path, cli):
     config = tmp_path / "learning.yml"
     config.write_text("Environment:\n  type: untrusted_components.Sphere\n  n_params: 2\n"
                       "BehaviorSearch:\n  type: just_optimizer\n  optimizer:\n"
                       "    type: cmaes_optimizer\n    random_state: 0\n"
                       "Controller:\n  n_episodes: 2\n")
-    with pytest.raises(SystemExit) as exit_info:
-        main(["run", str(config), "--out", str(tmp_path / "out"), "--quiet",
-              "--allow-import", "untrusted_components"])
-    assert exit_info.value.code in (0, None)
+    code, _, err = cli("run", config, "--out", tmp_path / "out", "--quiet",
+                       "--allow-import", "untrusted_components")
+    assert code == 0, err
     assert side_effect_package.exists()
     assert (tmp_path / "out" / "feedbacks.csv").exists()
     # even an allowed package offers only its interface classes
