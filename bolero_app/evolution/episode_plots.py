@@ -17,6 +17,8 @@ import numpy as np
 from locomotion_env.episode_record import EpisodeRecord, cycle_period, leg_points
 from locomotion_env.errors import LocomotionError
 
+from .figures import fit_text, new_figure, save_figure, set_title
+
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
 
@@ -34,10 +36,15 @@ def leg_color(leg: str, index: int) -> str:
 
 def _finish(fig: Figure, path: str | Path | None) -> Figure:
     if path is not None:
-        from .figures import save_figure
-
         save_figure(fig, path)
     return fig
+
+
+def _period_text(record: EpisodeRecord) -> str:
+    try:
+        return f"gait cycle {cycle_period(record):.2f} s"
+    except LocomotionError:
+        return "no regular gait cycle"
 
 
 def _check(record: EpisodeRecord, what: str) -> None:
@@ -86,14 +93,12 @@ def plot_gait(record: EpisodeRecord, path: str | Path | None = None, *,
     window : (float, float), optional
         Time range shown (s); default four gait cycles after the countdown.
     """
-    from .figures import new_figure
-
     _check(record, "gait")
     t0, t1 = window or default_window(record)
     dt = record.dt
     legs = record.legs
     duty = duty_factors(record)
-    fig = new_figure(8.0, 1.0 + 0.55 * len(legs))
+    fig = new_figure(8.0, 1.4 + 0.55 * len(legs))  # 8 x 3.6 in for four legs
     ax = fig.subplots()
     lo, hi = int(t0 / dt), min(len(record.signals), int(np.ceil(t1 / dt)) + 1)
     for row, leg in enumerate(legs):
@@ -107,11 +112,8 @@ def plot_gait(record: EpisodeRecord, path: str | Path | None = None, *,
     if t0 < record.countdown:
         ax.axvspan(t0, record.countdown, color="0.9", zorder=0, label="not scored")
         ax.legend(loc="upper right", fontsize="small")
-    try:
-        period = f", cycle {cycle_period(record):.2f} s"
-    except LocomotionError:
-        period = ""
-    ax.set_title(f"Footfall diagram of {record.label} (bars: stance, gaps: swing{period})")
+    set_title(ax, f"Footfall diagram of {record.label}",
+              f"bars: stance, gaps: swing; {_period_text(record)}")
     ax.grid(True, axis="x", alpha=0.3)
     return _finish(fig, path)
 
@@ -119,21 +121,21 @@ def plot_gait(record: EpisodeRecord, path: str | Path | None = None, *,
 def plot_joints(record: EpisodeRecord, path: str | Path | None = None, *,
                 window: tuple[float, float] | None = None) -> Figure:
     """Joint angles per leg over time (solid: measured; dashed: commanded, for open loop)."""
-    from .figures import new_figure
-
     _check(record, "joints")
     t0, t1 = window or default_window(record)
     robot = record.robot
     legs = record.legs
-    fig = new_figure(8.0, 1.0 + 1.8 * len(legs))
+    fig = new_figure(8.0, 1.0 + 1.75 * len(legs))  # 8 x 8 in for four legs
     axes = np.atleast_1d(fig.subplots(len(legs), 1, sharex=True))
     t_state = record.times + record.dt  # states are recorded after their step
     sel = (t_state >= t0) & (t_state <= t1)
+    joints_of_leg = []
     for ax, leg in zip(axes, legs, strict=True):
         cols = [i for i, name in enumerate(robot.actuator_names) if name.startswith(f"{leg}_")]
+        joints_of_leg.append([robot.actuator_names[i][len(leg) + 1:] for i in cols])
         for k, i in enumerate(cols):
-            name = robot.actuator_names[i][len(leg) + 1:]
-            ax.plot(t_state[sel], record.joint_angles[sel, i], color=f"C{k}", label=name)
+            ax.plot(t_state[sel], record.joint_angles[sel, i], color=f"C{k}",
+                    label=joints_of_leg[-1][k])
             if record.targets is not None:
                 ct = record.control_times
                 csel = (ct >= t0) & (ct <= t1)
@@ -141,18 +143,22 @@ def plot_joints(record: EpisodeRecord, path: str | Path | None = None, *,
                         linewidth=0.8)
         ax.set_ylabel(f"{leg} (rad)")
         ax.grid(True, alpha=0.3)
-        ax.legend(loc="upper right", fontsize="x-small", ncols=max(1, len(cols)))
+    if all(names == joints_of_leg[0] for names in joints_of_leg):
+        # the same joints on every leg: one legend below the panels, off the curves
+        fig.legend(*axes[0].get_legend_handles_labels(), loc="outside lower center",
+                   fontsize="small", ncols=max(1, len(joints_of_leg[0])))
+    else:
+        for ax in axes:
+            ax.legend(loc="upper right", fontsize="x-small")
     axes[-1].set_xlabel("time (s)")
     axes[-1].set_xlim(t0, t1)
     kind = "measured (solid) and commanded (dashed)" if record.targets is not None else "measured"
-    axes[0].set_title(f"Joint angles of {record.label}, {kind}")
+    fig.suptitle(fit_text(fig, f"Joint angles of {record.label}\n{kind}"))
     return _finish(fig, path)
 
 
 def plot_body(record: EpisodeRecord, path: str | Path | None = None) -> Figure:
     """Torso height, roll, pitch and forward speed over the whole episode."""
-    from .figures import new_figure
-
     _check(record, "body")
     s = record.signals
     t = record.times
@@ -179,7 +185,7 @@ def plot_body(record: EpisodeRecord, path: str | Path | None = None) -> Figure:
         axes[3].axhline(mean, color="C3", linestyle="--", label=f"scored mean {mean:.3f} m/s")
     axes[3].legend(loc="lower right", fontsize="small")
     axes[3].set_xlabel("time (s)  (shaded: not scored)")
-    axes[0].set_title(f"Torso of {record.label}")
+    set_title(axes[0], f"Torso of {record.label}")
     return _finish(fig, path)
 
 
@@ -197,8 +203,6 @@ def plot_sideview(record: EpisodeRecord, path: str | Path | None = None, *,
     start : float, optional
         Start of the cycle (s); default the last full cycle of the episode.
     """
-    from .figures import new_figure
-
     _check(record, "side view")
     if frames < 2:
         raise LocomotionError(f"frames must be at least 2, got {frames}")
@@ -212,7 +216,7 @@ def plot_sideview(record: EpisodeRecord, path: str | Path | None = None, *,
     times = start + np.linspace(0.0, period, frames)
     idx = np.clip(np.round(times / record.dt).astype(int) - 1, 0, record.states.shape[0] - 1)
     legs, torso = leg_points(record, idx)
-    fig = new_figure(9.0, 4.0)
+    fig = new_figure(8.0, 3.6)  # as the footfall diagram: the report shows them side by side
     ax = fig.subplots()
     alphas = np.linspace(0.25, 1.0, frames)
     names = list(legs)
@@ -233,7 +237,10 @@ def plot_sideview(record: EpisodeRecord, path: str | Path | None = None, *,
     ax.set_aspect("equal", adjustable="datalim")
     ax.set_xlabel("x, forward (m)")
     ax.set_ylabel("z, height (m)")
-    ax.legend(loc="upper left", fontsize="small", ncols=len(names) + 1)
-    ax.set_title(f"Side view of {record.label}: one cycle of {period:.2f} s from t = {start:.2f} s")
+    # below the axes: inside, the legend would hide the torso, which moves along the top
+    fig.legend(*ax.get_legend_handles_labels(), loc="outside lower center", fontsize="small",
+               ncols=len(names) + 1)
+    set_title(ax, f"Side view of {record.label}",
+              f"one cycle of {period:.2f} s from t = {start:.2f} s (later: darker)")
     ax.grid(True, alpha=0.3)
     return _finish(fig, path)

@@ -15,7 +15,8 @@ from bolero_core.errors import BoleroError
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
 
-__all__ = ["FIGURE_FORMATS", "PlotError", "new_figure", "save_figure", "check_figure_path"]
+__all__ = ["FIGURE_FORMATS", "PlotError", "new_figure", "save_figure", "check_figure_path",
+           "fit_text", "set_title"]
 
 #: Image formats that the plot commands write, by file suffix.
 FIGURE_FORMATS = (".png", ".svg", ".pdf")
@@ -45,6 +46,62 @@ def new_figure(width: float = 8.0, height: float = 5.0) -> Figure:
     from matplotlib.figure import Figure
 
     return Figure(figsize=(width, height), layout="constrained")
+
+
+def fit_text(fig: Figure, text: str, size: float | str | None = None, share: float = 0.94) -> str:
+    """``text`` with line breaks between words so that every line fits the figure's width.
+
+    A title wider than its figure is cut at the edges (constrained layout moves it, but
+    does not shrink or wrap it), so long run and graph names are wrapped instead.
+
+    Parameters
+    ----------
+    fig : Figure
+    text : str
+        The text; its own line breaks are kept.
+    size : float or str, optional
+        Font size (points or a name such as ``"large"``); default the axes title size.
+    share : float
+        Fraction of the figure's width a line may take.
+    """
+    import matplotlib as mpl
+    from matplotlib.font_manager import FontProperties
+    from matplotlib.textpath import text_to_path
+
+    prop = FontProperties(size=mpl.rcParams["axes.titlesize"] if size is None else size)
+    room = fig.get_figwidth() * 72.0 * share  # points
+
+    def width(line: str) -> float:
+        return text_to_path.get_text_width_height_descent(line, prop, ismath=False)[0]
+
+    def pieces(word: str) -> list[str]:
+        # a word wider than a line (a long path or run name) is broken where it must be
+        out = [""]
+        for char in word:
+            if out[-1] and width(out[-1] + char) > room:
+                out.append("")
+            out[-1] += char
+        return out
+
+    lines = []
+    for paragraph in text.split("\n"):
+        line = ""
+        for word in paragraph.split(" "):
+            for piece in pieces(word) if width(word) > room else [word]:
+                candidate = f"{line} {piece}" if line else piece
+                if line and width(candidate) > room:
+                    lines.append(line)
+                    line = piece
+                else:
+                    line = candidate
+        lines.append(line)
+    return "\n".join(lines)
+
+
+def set_title(ax, title: str, detail: str = "") -> None:
+    """Give ``ax`` a title that fits its figure: ``title``, then ``detail`` on its own line."""
+    fig = ax.get_figure()
+    ax.set_title(fit_text(fig, title if not detail else f"{title}\n{detail}"))
 
 
 def save_figure(fig: Figure, path: str | Path, dpi: int = 110) -> Path:

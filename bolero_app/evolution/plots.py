@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from .figures import PlotError, new_figure, save_figure
+from .figures import PlotError, new_figure, save_figure, set_title
 from .layout import RunLayout, read_csv
 
 if TYPE_CHECKING:
@@ -64,7 +64,7 @@ def plot_learning_curve(run: str | Path, path: str | Path | None = None) -> Figu
     top.set_ylabel("fitness (cost, minimised)")
     top.grid(True, which="both", alpha=0.3)
     top.legend(loc="upper right", fontsize="small")
-    top.set_title(f"Learning curve of {Path(run).name}")
+    set_title(top, f"Learning curve of {Path(run).name}")
     speed = log.get("best_speed")
     if speed is not None and np.isfinite(speed).any():
         bottom.plot(x, speed, color="C2", drawstyle="steps-post")
@@ -89,7 +89,7 @@ def plot_species(run: str | Path, path: str | Path | None = None) -> Figure:
     sizes = np.zeros((len(keys), len(gens)))
     for r in rows:
         sizes[keys.index(int(r["species"])), col[int(r["generation"])]] = float(r["size"])
-    fig = new_figure(8.0, 4.5)
+    fig = new_figure(8.0, 6.0)  # as the learning curve: the report shows them side by side
     ax = fig.subplots()
     ax.stackplot(gens, sizes, labels=[f"species {k}" for k in keys],
                  colors=[f"C{i % 10}" for i in range(len(keys))], alpha=0.85)
@@ -99,7 +99,7 @@ def plot_species(run: str | Path, path: str | Path | None = None) -> Figure:
     ax.grid(True, alpha=0.3)
     if len(keys) <= 12:
         ax.legend(loc="upper left", fontsize="x-small", ncols=min(4, len(keys)))
-    ax.set_title(f"Species of {Path(run).name} ({len(keys)} in all)")
+    set_title(ax, f"Species of {Path(run).name} ({len(keys)} in all)")
     if path is not None:
         save_figure(fig, path)
     return fig

@@ -58,6 +58,13 @@ def run_episode_record(run: str | Path, seconds: float | None = None) -> Any:
                           label=f"best of {layout.root.name}")
 
 
+def _load(value: Any) -> str:
+    """The 1, 5 and 15 minute load averages, two decimals each."""
+    if isinstance(value, list | tuple) and all(isinstance(v, int | float) for v in value):
+        return ", ".join(f"{v:.2f}" for v in value)
+    return str(value)
+
+
 def _metrics_rows(metrics: dict) -> str:
     from locomotion_env.report import TERM_UNITS
 
@@ -93,13 +100,14 @@ def _page(layout: RunLayout, summary: dict, metadata: dict, images: dict[str, Pa
         ("evaluations per second", f"{summary.get('evaluations_per_second') or 0.0:.2f}"),
         ("seed", summary.get("seed", "")),
         ("host", f"{metadata.get('hostname', '')} ({metadata.get('available_cores', '')} cores, "
-                 f"load {metadata.get('load_average')})"),
+                 f"load {_load(metadata.get('load_average'))})"),
         ("started", metadata.get("start_time", "")),
         ("ended", metadata.get("end_time", "")),
     ]
     fact_rows = "\n".join(f"<tr><th>{e(str(k))}</th><td>{e(str(v))}</td></tr>" for k, v in facts)
     figures = "\n".join(
-        f'<figure><img src="{e(p.name)}" alt="{e(name)}"><figcaption>{e(name)}</figcaption></figure>'
+        f'<figure><a href="{e(p.name)}"><img src="{e(p.name)}" alt="{e(name)}"></a>'
+        f'<figcaption>{e(name)}</figcaption></figure>'
         for name, p in images.items())
     video_html = (f'<video src="{e(video.name)}" controls loop muted autoplay width="480"></video>'
                   if video is not None else "<p>(no video)</p>")
@@ -117,8 +125,12 @@ body {{ font-family: sans-serif; margin: 2em; max-width: 1100px; }}
 table {{ border-collapse: collapse; margin-bottom: 1em; }}
 td, th {{ border-bottom: 1px solid #ddd; padding: 2px 10px; text-align: left; }}
 td.num {{ text-align: right; font-family: monospace; }}
-figure {{ display: inline-block; margin: 0 1em 1em 0; }}
-figure img {{ max-width: 520px; border: 1px solid #eee; }}
+/* two equal columns; the plots of a row have the same aspect ratio, so rows line up */
+.plots {{ display: grid; grid-template-columns: repeat(2, minmax(0, 1fr)); gap: 1.5em;
+          align-items: start; }}
+.plots figure {{ margin: 0; }}
+.plots img {{ display: block; width: 100%; height: auto; border: 1px solid #eee; }}
+figcaption {{ color: #444; margin-top: 0.3em; }}
 pre {{ background: #f6f6f6; padding: 1em; overflow: auto; max-height: 30em; }}
 </style>
 </head>
@@ -136,7 +148,9 @@ pre {{ background: #f6f6f6; padding: 1em; overflow: auto; max-height: 30em; }}
 <h2>Video of the best individual</h2>
 {video_html}
 <h2>Plots</h2>
+<div class="plots">
 {figures}
+</div>
 {issues}
 <h2>Configuration (config.yml)</h2>
 <pre>{e(config)}</pre>
@@ -188,8 +202,9 @@ def write_report(run: str | Path, *, video_seconds: float = 4.0, width: int = 32
         fn(layout.root, target)
         files.images[name] = target
     record = run_episode_record(layout.root)
-    for name, fn in (("gait", gait_plots.plot_gait), ("joints", gait_plots.plot_joints),
-                     ("body", gait_plots.plot_body), ("sideview", gait_plots.plot_sideview)):
+    # in pairs of one size, for the page's two columns
+    for name, fn in (("gait", gait_plots.plot_gait), ("sideview", gait_plots.plot_sideview),
+                     ("joints", gait_plots.plot_joints), ("body", gait_plots.plot_body)):
         target = out / f"{name}.png"
         try:
             fn(record, target)
