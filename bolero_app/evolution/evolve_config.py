@@ -184,9 +184,7 @@ def _sabre_config(search: dict, loaded, base_dir: Path):
         graph_source = str(loaded.source) if graph_key is not None and loaded.source else cfg.source
         graph = resolve_graph_path(cfg.initial_graph, graph_source) if cfg.initial_graph else None
     except SabreConfigError as exc:
-        if exc.file == str(path) or loaded.source is None:
-            raise
-        raise ConfigError(f"{loaded.where(('BehaviorSearch', exc.key or ''))}{exc}") from exc
+        raise _in_search_section(exc, loaded) from None
     if graph is None:
         raise ConfigError(f"{loaded.where(('BehaviorSearch', 'type'))}no initial_graph: set it "
                           "in the SABRE configuration or the BehaviorSearch section")
@@ -195,6 +193,20 @@ def _sabre_config(search: dict, loaded, base_dir: Path):
     from sabre import config_from_dict
 
     return config_from_dict(data, file=cfg.source)
+
+
+def _in_search_section(exc, loaded) -> Exception:
+    """A SABRE error about a key of the BehaviorSearch section, at that key's line.
+
+    An error with a line names the SABRE file it was found in (the ``ConfigFile``); one
+    without a file concerns a key the section overrides (``population_size: 16``), or one
+    without a line the section's ``initial_graph``: both belong to this configuration.
+    """
+    if loaded.source is None or exc.line is not None or exc.file not in (None, str(loaded.source)):
+        return exc
+    path = ("BehaviorSearch", *exc.key.split(".")) if exc.key else ("BehaviorSearch",)
+    key = f"key {exc.key!r}: " if exc.key else ""
+    return ConfigError(f"{loaded.location(path)}BehaviorSearch: {key}{exc.reason}", key=exc.key)
 
 
 def _env_config(env: dict, loaded, base_dir: Path):
@@ -240,10 +252,10 @@ def load_evolve_config(path: str | Path | None = None) -> EvolveConfig:
                               loaded, base_dir)
     env_cfg = _env_config(_section(loaded, "Environment"), loaded, base_dir)
     controller = _section(loaded, "Controller")
-    try:
+    try:  # names and values (MaxEvaluations >= 1, Seed >= 0 integers, ...)
         options = canonical_options(controller)
     except ConfigError as exc:
-        raise ConfigError(f"{loaded.location(('Controller',))}{exc}") from exc
+        raise ConfigError(f"{loaded.location(('Controller', exc.key))}{exc}") from None
     evolve = _section(loaded, "Evolve")
     for key in evolve:
         if key not in EVOLVE_KEYS:
@@ -257,12 +269,5 @@ def load_evolve_config(path: str | Path | None = None) -> EvolveConfig:
                           time_limit=_time_limit(evolve.get("TimeLimit"),
                                                  loaded.where(("Evolve", "TimeLimit"))),
                           keep_checkpoints=keep, source=path)
-    budget = options.get("n_episodes")
-    seed = options.get("seed")
-    if budget is not None and (isinstance(budget, bool) or not isinstance(budget, int) or budget < 1):
-        raise ConfigError(f"{loaded.where(('Controller', 'MaxEvaluations'))}MaxEvaluations: "
-                          f"expected a positive integer, got {budget!r}")
-    if seed is not None and (isinstance(seed, bool) or not isinstance(seed, int) or seed < 0):
-        raise ConfigError(f"{loaded.where(('Controller', 'Seed'))}Seed: expected a "
-                          f"non-negative integer, got {seed!r}")
-    return config.with_overrides(max_evaluations=budget, seed=seed)
+    return config.with_overrides(max_evaluations=options.get("n_episodes"),
+                                 seed=options.get("seed"))
