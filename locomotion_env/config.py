@@ -38,7 +38,7 @@ from pathlib import Path
 from typing import Any
 
 from bagel.errors import did_you_mean
-from bagel.yamltext import YamlError, load_yaml_file
+from bagel.yamltext import YamlError, expand_user, load_yaml_file
 from bolero_core.errors import brief
 from bolero_core.limits import MAX_EPISODE_STEPS
 
@@ -359,7 +359,10 @@ def resolve_scene_path(name: str, config: EnvConfig, key: str) -> Path:
     """
     from bolero_data import LEGACY_ROBOT_FILES, robots_dir, shipped_robot_file, shipped_robot_files
 
-    candidate = Path(name).expanduser()
+    try:
+        candidate = expand_user(name, name)
+    except YamlError as exc:  # ~user without a home folder
+        raise EnvConfigError(f"{key}: {exc.problem}", key=key) from None
     tried = []
     if candidate.is_absolute():
         tried.append(candidate)

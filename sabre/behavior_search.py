@@ -21,13 +21,14 @@ from typing import Any
 
 import numpy as np
 
+from bagel.yamltext import YamlError, expand_user
 from bolero_core.behavior_search.base import BehaviorSearch
 from bolero_core.evaluation import EvaluationResult
 from bolero_core.representation.base import Behavior
 
 from .algorithm import Sabre
 from .config import load_config
-from .errors import SabreError
+from .errors import SabreConfigError, SabreError
 
 __all__ = ["SabreBehaviorSearch", "GraphPolicy", "default_config_path"]
 
@@ -131,7 +132,11 @@ class SabreBehaviorSearch(BehaviorSearch):
 
     def __init__(self, ConfigFile: str | None = None, config_dir: str | None = None,  # noqa: N803
                  initial_graph: Any = None, **overrides: Any) -> None:
-        path = default_config_path() if ConfigFile is None else Path(ConfigFile).expanduser()
+        try:
+            path = default_config_path() if ConfigFile is None else expand_user(ConfigFile,
+                                                                                ConfigFile)
+        except YamlError as exc:  # ~user without a home folder
+            raise SabreConfigError(exc.problem, key="ConfigFile") from None
         if not path.is_absolute():
             base = Path(config_dir) if config_dir is not None else Path.cwd()
             path = base / path if (base / path).is_file() else path

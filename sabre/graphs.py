@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from bagel.yamltext import YamlError, expand_user
+
 from .config import SabreConfig
 from .errors import SabreConfigError
 
@@ -19,7 +21,10 @@ def resolve_graph_path(name: str, config_file: str | None = None) -> Path:
     SabreConfigError
         If no candidate exists (the message lists where it looked).
     """
-    path = Path(name).expanduser()
+    try:
+        path = expand_user(name, name)
+    except YamlError as exc:  # ~user without a home folder
+        raise SabreConfigError(exc.problem, key="initial_graph", file=config_file) from None
     if path.is_absolute():
         candidates = [path]
     else:

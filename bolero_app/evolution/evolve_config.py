@@ -28,6 +28,7 @@ from pathlib import Path
 from typing import Any
 
 from bagel.errors import did_you_mean
+from bagel.yamltext import YamlError, expand_user
 from bolero_core.errors import ConfigError
 
 __all__ = ["EvolveConfig", "load_evolve_config", "default_evolve_config_path", "EVOLVE_KEYS",
@@ -172,7 +173,11 @@ def _sabre_config(search: dict, loaded, base_dir: Path):
     if config_file is None:
         path = default_config_path()
     else:
-        path = Path(str(config_file)).expanduser()
+        try:
+            path = expand_user(str(config_file), str(config_file))
+        except YamlError as exc:  # ~user without a home folder
+            raise ConfigError(f"{loaded.where(('BehaviorSearch', 'ConfigFile'))}ConfigFile: "
+                              f"{exc.problem}") from None
         if not path.is_absolute():
             path = base_dir / path if (base_dir / path).is_file() else Path.cwd() / path
         if not path.is_file():

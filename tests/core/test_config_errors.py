@@ -334,3 +334,26 @@ def test_a_long_value_is_shortened_in_the_message(run_error):
     config, line = run_error(text)
     assert line.startswith(f"error: {config}:12: Controller: LogResults: expected true or false")
     assert len(line) < len(str(config)) + 200
+
+
+@pytest.mark.parametrize("entry, key", [
+    ("BehaviorSearch:\n  type: sabre_behavior_search\n  ConfigFile: ~nosuchuser_x/s.yml\n",
+     "ConfigFile"),
+    ("BehaviorSearch:\n  type: sabre_behavior_search\n  initial_graph: ~nosuchuser_x/g.yml\n",
+     "initial_graph"),
+])
+def test_an_unknown_home_folder_is_a_config_error(run_error, evolve_error, entry, key):
+    config, line = evolve_error(entry)
+    assert line.startswith(f"error: {config}:3: BehaviorSearch: "), line
+    assert key in line and "no home folder for user 'nosuchuser_x'" in line
+    run_text = entry + "Environment:\n  type: locomotion_environment\n  MaxTime: 1000\n"
+    if key == "ConfigFile":  # bolero run reads the initial graph only when learning starts
+        config, line = run_error(run_text)
+        assert line.startswith(f"error: {config}:3: BehaviorSearch: key 'ConfigFile': "), line
+
+
+@pytest.mark.parametrize("command", [("run",), ("evolve", "--config")])
+def test_a_config_path_under_an_unknown_home_folder(cli_error, tmp_path, command):
+    line = cli_error(*command, "~nosuchuser_x/learning.yml", "--out", tmp_path / "o")
+    assert line == ("error: ~nosuchuser_x/learning.yml: cannot expand '~nosuchuser_x': no home "
+                    "folder for user 'nosuchuser_x'")
