@@ -68,7 +68,9 @@ def to_c_bagel(graph: Any) -> Any:
     Raises
     ------
     ExportError
-        If the graph has an EXTERN node.
+        If the graph has an EXTERN node, or anything else c_bagel would not load or would
+        compute differently (:func:`bagel.portability.c_bagel_problems`); a MEDIAN merge
+        (c_bagel's median with a NaN differs) is a warning.
     """
     import bagel
 
@@ -89,7 +91,24 @@ def to_c_bagel(graph: Any) -> Any:
     for edge in flat.edges:
         edge.extra = {}
     check_c_bagel(flat)
+    _check_portable(flat)
     return flat
+
+
+def _check_portable(flat: Any) -> None:
+    """Refuse what c_bagel would not load or would compute differently; warn about the
+    documented differences (MEDIAN with a NaN), see :mod:`bagel.portability`."""
+    import warnings
+
+    from bagel import BagelWarning
+    from bagel.portability import c_bagel_problems
+
+    problems = c_bagel_problems(flat)
+    for problem in problems:
+        if problem.fatal:
+            raise ExportError(f"c_bagel cannot run this graph: {problem.text}")
+    for problem in problems:
+        warnings.warn(f"c_bagel differs here: {problem.text}", BagelWarning, stacklevel=3)
 
 
 def export_c_bagel(source: str | Path | Any, output: str | Path) -> Path:
