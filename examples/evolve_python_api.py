@@ -37,7 +37,7 @@ def main(folder: Path) -> None:
     run = EvolutionRun.create(cfg, folder / "run", workers=1)
     summary = run.run(progress=lambda info: print(
         f"generation {info.generation}: best fitness {info.best_fitness:.4g}, "
-        f"speed {info.best_speed:.3f} m/s"))
+        f"speed {info.best_metrics['mean_speed']:.3f} m/s"))
     print(f"{summary['stop_reason']}; best fitness {summary['best_fitness']:.4g} after "
           f"{summary['evaluations']} evaluations")
 

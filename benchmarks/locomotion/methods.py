@@ -8,7 +8,7 @@
   evaluation is the default graph, as SABRE's first individual is.
 
 Every method evaluates whole generations on one in-process
-:class:`~bolero_app.evolution.evolve_task.GraphLocomotionTask` (threaded
+:class:`locomotion_env.LocomotionTask` (threaded
 ``mujoco.rollout``), so wall time compares fairly. A :class:`Trace` records every
 evaluation in order with the wall time at the end of its batch.
 """
@@ -218,7 +218,7 @@ def run_method(method: str, seed: int, graph: Any, task: Any, budget: int, popul
         Seeds the search and its evaluation seeds.
     graph : bagel.Graph
         Initial (default) graph; not modified.
-    task : GraphLocomotionTask
+    task : locomotion_env.LocomotionTask
         Scores batches of graphs with the paper's fitness.
     budget : int
         Evaluations.

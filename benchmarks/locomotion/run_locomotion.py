@@ -328,8 +328,7 @@ def save_walker(trace: Trace, out: Path) -> Path:
 def main(argv: list[str] | None = None) -> int:
     args = parse_args(argv)
     import bagel
-    from bolero_app.evolution.evolve_task import GraphLocomotionTask
-    from locomotion_env import EnvConfig
+    from locomotion_env import EnvConfig, LocomotionTask
 
     graph = bagel.load_graph(args.graph or Path(__file__).resolve().parents[2] / "graphs"
                              / "easy4_cpg.yml")
@@ -347,7 +346,7 @@ def main(argv: list[str] | None = None) -> int:
     traces: list[Trace] = []
     for seed in args.seeds:
         for method in args.methods:
-            task = GraphLocomotionTask(env, nthread=args.workers)
+            task = LocomotionTask(env, nthread=args.workers)
             trace = run_method(method, seed, graph, task, args.budget_evals, args.population,
                                args.sigma, args.sabre_overrides)
             task.close()
@@ -359,9 +358,9 @@ def main(argv: list[str] | None = None) -> int:
                   f"walks after {trace.evals_to_walk} evals / {trace.time_to_walk} s", flush=True)
     best = min(traces, key=lambda t: t.best_fitness)
     dist20 = distance_in({(t.method, t.seed): t.best_graph for t in traces}, args.distance_seconds,
-                         GraphLocomotionTask, args.workers)
+                         LocomotionTask, args.workers)
     rescored = rescore({(t.method, t.seed): t.best_graph for t in traces}, env,
-                       GraphLocomotionTask, args.workers, 0.05, args.noise_seeds)
+                       LocomotionTask, args.workers, 0.05, args.noise_seeds)
     rows = run_rows(traces, dist20, rescored)
     medians = median_rows(rows, args.methods)
     load1 = os.getloadavg()[0]

@@ -1,38 +1,42 @@
 """Locomotion evolution into a results folder: SABRE, the parallel evaluator, logs and checkpoints.
 
-:class:`EvolutionRun` drives SABRE's ask/tell loop itself, so that after every
-generation it can write the logs, the best graphs and a checkpoint, report
-progress, and stop cleanly: on SABRE's own criteria (evaluations, generations,
-target fitness), on the wall-time limit (before a generation that would not fit),
-or when a :class:`StopFlag` is set (Ctrl-C; see :func:`sigint_stops`). The
-folder layout is described in :mod:`bolero_app.evolution.layout`.
+:class:`EvolutionRun` runs SABRE's one generation loop (:meth:`sabre.Sabre.run`) with
+hooks of its own (:mod:`.run_hooks`): after every generation they write the logs, the
+best graphs and a checkpoint and report progress; before every generation they stop
+the run cleanly on the wall-time limit (before a generation that would not fit) or
+when a :class:`StopFlag` is set (Ctrl-C; see :func:`sigint_stops`), after SABRE's
+own criteria (evaluations, generations, target fitness, stagnation). The folder
+layout is described in :mod:`bolero_app.evolution.layout`.
 
 Within one generation the order is: evaluate, ``tell``, write the logs and best
 graphs, then the checkpoint (atomic). A checkpoint therefore always has its logs;
 a resumed run cuts the logs back to the checkpoint's generation and continues
 bit-identically (the evaluation seeds depend only on the run seed, the
-generation and the individual's position).
+generation and the individual's position). ``checkpoints/gen_0000.zip`` is written
+before the first generation, so a run killed at any point can be resumed.
 """
 
 from __future__ import annotations
 
+import json
 import math
 import signal
 import threading
 import time
+import warnings
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
-from dataclasses import dataclass, replace
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
 from .evolve_config import EvolveConfig, load_evolve_config
-from .layout import RunError, RunLayout, is_run_folder, read_json
+from .layout import RunError, RunLayout, RunWarning, is_run_folder, read_json
 from .metadata import collect_metadata, now_iso, write_json
 from .records import CsvLog
 
-__all__ = ["EvolutionRun", "GenerationInfo", "StopFlag", "sigint_stops", "default_run_folder",
-           "FITNESS_LOG_COLUMNS", "LOGBOOK_COLUMNS", "SPECIES_COLUMNS"]
+__all__ = ["EvolutionRun", "StopFlag", "sigint_stops", "default_run_folder",
+           "FITNESS_LOG_COLUMNS", "LOGBOOK_COLUMNS", "SPECIES_COLUMNS", "RESUME_MAY_CHANGE"]
 
 #: First columns of ``fitness_log.csv``; every metric of the evaluation follows.
 FITNESS_LOG_COLUMNS = ("generation", "id", "fitness", "failed", "error", "species", "born",
@@ -42,6 +46,12 @@ LOGBOOK_COLUMNS = ("generation", "nevals", "evals", "species", "threshold", "min
                    "mean", "max", "nodes", "edges", "best", "best_speed", "elapsed_s")
 #: Columns of ``species.csv``.
 SPECIES_COLUMNS = ("generation", "species", "size", "best_fitness", "created")
+#: Keys of ``config.yml`` that may change between the sessions of one run: the budget,
+#: the stop criteria and what does not touch the numbers. Any other edit is refused.
+RESUME_MAY_CHANGE = frozenset({
+    ("BehaviorSearch", "max_evaluations"), ("BehaviorSearch", "max_generations"),
+    ("BehaviorSearch", "target_fitness"), ("BehaviorSearch", "max_stagnant_generations"),
+    ("Controller", "MaxEvaluations"), ("Evolve", "TimeLimit"), ("Evolve", "KeepCheckpoints")})
 
 
 def default_run_folder(root: Path | None = None) -> Path:
@@ -96,48 +106,6 @@ def sigint_stops(flag: StopFlag, notify: Callable[[], None] | None = None) -> It
         yield flag
     finally:
         signal.signal(signal.SIGINT, previous)
-
-
-@dataclass
-class GenerationInfo:
-    """Progress after a generation (what the live display shows).
-
-    Attributes
-    ----------
-    generation : int
-        Index of the generation just finished (0 is the initial population).
-    evaluations : int
-        Evaluations so far in the run.
-    max_evaluations, max_generations : int or None
-        The budget.
-    best_fitness, median_fitness : float
-        Best so far; median of this generation.
-    best_speed : float
-        Mean forward speed of the best individual so far (m/s).
-    best_collided : bool
-        Whether the best individual's torso touched the ground.
-    species : int
-        Number of species.
-    evaluations_per_second : float
-        In this session.
-    elapsed : float
-        Wall time of this session (s).
-    time_left : float or None
-        Estimated seconds to the end of the budget or time limit.
-    """
-
-    generation: int
-    evaluations: int
-    max_evaluations: int | None
-    max_generations: int | None
-    best_fitness: float
-    median_fitness: float
-    best_speed: float
-    best_collided: bool
-    species: int
-    evaluations_per_second: float
-    elapsed: float
-    time_left: float | None
 
 
 class EvolutionRun:
@@ -209,32 +177,46 @@ class EvolutionRun:
                max_generations: int | None = None, time_limit: float | None = None,
                workers: int | None = None, dask: str | None = None,
                evaluator: Any = None) -> EvolutionRun:
-        """Continue the run in ``folder`` from its newest checkpoint.
+        """Continue the run in ``folder`` from its newest valid checkpoint.
 
-        Only the budget and the time limit may change; everything else comes from the
-        folder's ``config.yml`` and checkpoint.
+        Only the budget, the stop criteria and the time limit may change
+        (:data:`RESUME_MAY_CHANGE`, and the arguments); everything else comes
+        from the checkpoint, and an edit of any other key of ``config.yml`` is refused.
+        A damaged newest checkpoint (truncated, as by a full disk or a kill) gives way to
+        the one before, with a :class:`RunWarning`; a folder without any (killed before
+        its first checkpoint) starts again at generation 0. Temporary files of an
+        interrupted write are deleted.
 
         Raises
         ------
         RunError
-            If the folder is not a run or has no checkpoint.
+            If the folder is not a run, or ``config.yml`` was edited.
+        sabre.CheckpointError
+            If a checkpoint is of wrong content (file and key named), or only pickle
+            checkpoints of an older version are there.
         """
         import yaml
-
-        from sabre import Sabre
 
         layout = RunLayout(Path(folder))
         if not is_run_folder(layout.root):
             raise RunError(f"{layout.root}: not a results folder of bolero evolve "
                            "(no config.yml and metadata.json)")
-        config = load_evolve_config(layout.config).with_overrides(
+        _remove_leftovers(layout)
+        on_disk = load_evolve_config(layout.config)
+        config = on_disk.with_overrides(
             max_evaluations=max_evaluations, max_generations=max_generations,
             time_limit=time_limit)
-        sabre = Sabre.from_checkpoint(layout.latest_checkpoint())
-        sabre.config = replace(sabre.config, max_evaluations=config.sabre.max_evaluations,
-                               max_generations=config.sabre.max_generations)
-        config = replace(config, sabre=replace(config.sabre, max_evaluations=sabre.config.max_evaluations,
-                                               max_generations=sabre.config.max_generations))
+        sabre = _newest_checkpoint(layout)
+        if sabre is None:
+            from sabre import Sabre
+
+            warnings.warn(f"{layout.checkpoints}: no checkpoint; the run starts again at "
+                          "generation 0", RunWarning, stacklevel=2)
+            sabre = Sabre(config.sabre)
+        else:
+            _check_unchanged(layout, on_disk, sabre.checkpoint_extra.get("evolve_config"))
+        sabre.config = replace(sabre.config, **{key: getattr(config.sabre, key)
+                                                for key in _SABRE_STOP_KEYS})
         layout.config.write_text(_config_header(config) + yaml.safe_dump(
             config.to_dict(), sort_keys=False), encoding="utf-8")
         metadata = read_json(layout.metadata)
@@ -258,60 +240,56 @@ class EvolutionRun:
 
     def _make_evaluator(self) -> Any:
         from bolero_core.parallel import make_evaluator
+        from locomotion_env import LocomotionTask
 
-        from .evolve_task import GraphLocomotionTask
-
-        return make_evaluator(GraphLocomotionTask(self.config.env), workers=self.workers,
+        return make_evaluator(LocomotionTask(self.config.env), workers=self.workers,
                               dask=self.dask)
 
-    def _check_stop(self, stop: StopFlag | None, started: float, generation_time: float) -> str:
-        from sabre import stop_message
+    def checkpoint_writer(self) -> Any:
+        """The ``sabre.CheckpointWriter`` of this run: ``checkpoints/gen_NNNN.zip``, the
+        newest ``KeepCheckpoints`` kept, the resolved configuration stored with each."""
+        from sabre import CheckpointWriter
 
-        reason = stop_message(self.sabre.stop())
-        if reason:
-            return reason
-        if stop:
-            return stop.reason or "stop requested"
-        limit = self.config.time_limit
-        if limit is not None:
-            elapsed = time.monotonic() - started
-            if elapsed + generation_time > limit * 60.0:
-                return f"time limit of {limit:g} min reached"
-        return ""
+        return CheckpointWriter(self.layout.checkpoint, keep=self.config.keep_checkpoints,
+                                pattern="gen_*.zip",
+                                extra={"evolve_config": _as_json(self.config.to_dict())})
 
-    def run(self, progress: Callable[[GenerationInfo], None] | None = None,
+    def run(self, progress: Callable[[Any], None] | None = None,
             stop: StopFlag | None = None) -> dict[str, Any]:
         """Evolve until a stop criterion holds; return the summary (also in ``summary.json``).
+
+        The loop is SABRE's (:meth:`sabre.Sabre.run`); this run's records, checkpoints,
+        progress and limits are its hooks (:mod:`.run_hooks`).
 
         Parameters
         ----------
         progress : callable, optional
-            ``progress(info: GenerationInfo)`` after every generation.
+            ``progress(report: sabre.GenerationReport)`` after every generation, its
+            ``time_left`` including the time limit.
         stop : StopFlag, optional
             Checked between generations.
         """
+        from sabre import stop_message
+
+        from .run_hooks import STOP_FORMATS, LimitsHook, ProgressHook, RecordsHook
+
+        if self.sabre.generation == 0 and not self.layout.checkpoint(0).is_file():
+            try:  # before the clock starts: a run killed in generation 0 resumes from here
+                self.checkpoint_writer().write(self.sabre)
+            except BaseException:
+                self._finish("failed", 0.0)
+                raise
         started = time.monotonic()
-        session_evals = 0
-        generation_time = 0.0
         own_evaluator = self._evaluator is None
         evaluator = self._make_evaluator() if own_evaluator else self._evaluator
+        writer = self.checkpoint_writer()
+        hooks = [RecordsHook(self, started), writer, LimitsHook(stop, self.config.time_limit, started)]
+        if progress is not None:
+            hooks.append(ProgressHook(progress, self.config.time_limit, started))
         status = "failed"
         try:
-            while True:
-                self.stop_reason = self._check_stop(stop, started, generation_time)
-                if self.stop_reason:
-                    break
-                t0 = time.monotonic()
-                todo = self.sabre.ask()
-                seeds = self.sabre.pending_seeds()
-                results = evaluator.map([self.sabre.candidate(g) for g in todo], seeds)
-                self.sabre.tell(results)
-                session_evals += len(todo)
-                generation_time = time.monotonic() - t0
-                elapsed = time.monotonic() - started
-                self._record_generation(todo, results, self._elapsed_before + elapsed)
-                if progress is not None:
-                    progress(self._info(session_evals, elapsed, generation_time))
+            self.sabre.run(evaluator, hooks=hooks)
+            self.stop_reason = stop_message(self.sabre.stop_reasons, STOP_FORMATS)
             status = "interrupted" if stop else "finished"
         except KeyboardInterrupt:
             status = "aborted"
@@ -325,41 +303,30 @@ class EvolutionRun:
 
     # --- after a generation -------------------------------------------------------------------
 
-    def _info(self, session_evals: int, elapsed: float, generation_time: float) -> GenerationInfo:
-        s = self.sabre
-        cfg = s.config
-        best = s.best
-        rate = session_evals / elapsed if elapsed > 0 else math.nan
-        left = []
-        if cfg.max_evaluations is not None and rate > 0:
-            left.append(max(0, cfg.max_evaluations - s.evaluations) / rate)
-        if cfg.max_generations is not None:
-            left.append(max(0, cfg.max_generations - s.generation) * generation_time)
-        if self.config.time_limit is not None:
-            left.append(max(0.0, self.config.time_limit * 60.0 - elapsed))
-        return GenerationInfo(
-            generation=s.generation - 1, evaluations=s.evaluations,
-            max_evaluations=cfg.max_evaluations, max_generations=cfg.max_generations,
-            best_fitness=float(best.fitness.values[0]),
-            median_fitness=float(s.logbook[-1]["median"]),
-            best_speed=float(best.metrics.get("mean_speed", math.nan)),
-            best_collided=bool(best.metrics.get("collided", 0.0)), species=len(s.species),
-            evaluations_per_second=rate, elapsed=elapsed, time_left=min(left) if left else None)
-
     def _species_of(self) -> dict[int, int]:
         return {id(m): sp.key for sp in self.sabre.species for m in sp.members}
 
-    def _record_generation(self, todo: list, results: list, elapsed: float) -> None:
+    def record(self, report: Any, session_time: float) -> None:
+        """Write one generation: its fitness-log and species rows, the logbook, the best
+        graphs and the running summary (the checkpoint follows).
+
+        Parameters
+        ----------
+        report : sabre.GenerationReport
+        session_time : float
+            Wall time of this session so far (s).
+        """
         from bagel import save_graph
 
         from .export import to_c_bagel
 
         s = self.sabre
-        gen = s.generation - 1
+        gen = report.generation
+        elapsed = self._elapsed_before + session_time
         layout = self.layout
         species = self._species_of()
         rows = []
-        for genome, result in zip(todo, results, strict=True):
+        for genome, result in zip(report.evaluated, report.results, strict=True):
             row = {"generation": gen, "id": genome.uid, "fitness": float(result.fitness),
                    "failed": bool(result.failed), "error": result.error,
                    "species": species.get(id(genome), ""), "born": genome.born,
@@ -382,9 +349,6 @@ class EvolutionRun:
             save_graph(to_c_bagel(best.graph), layout.best_flat)
             self._best_uid = best.uid
         self._write_summary(status="running", wall_time=elapsed)
-        s.save_checkpoint(layout.checkpoint(s.generation))
-        for old in sorted(layout.checkpoints.glob("gen_*.pkl"))[:-self.config.keep_checkpoints]:
-            old.unlink()
 
     def _write_logbook(self) -> None:
         rows = []
@@ -462,3 +426,83 @@ def _read_logbook_extra(layout: RunLayout, generations: int) -> dict[int, dict]:
         if gen < generations:
             out[gen] = {k: float(row[k]) for k in ("elapsed_s", "best_speed") if row.get(k)}
     return out
+
+
+#: SABRE's keys among :data:`RESUME_MAY_CHANGE`: a resumed run takes them from config.yml.
+_SABRE_STOP_KEYS = tuple(key for section, key in sorted(RESUME_MAY_CHANGE)
+                         if section == "BehaviorSearch")
+
+
+def _as_json(data: Any) -> Any:
+    """``data`` as JSON gives it back (tuples become lists), for comparisons."""
+    return json.loads(json.dumps(data))
+
+
+def _remove_leftovers(layout: RunLayout) -> None:
+    """Delete temporary files that a killed write left (checkpoints, logs, best graphs)."""
+    from sabre.checkpoint import remove_temporaries
+
+    remove_temporaries(layout.checkpoints, prefix="gen_")
+    remove_temporaries(layout.root)
+    for tmp in layout.best_dir.glob("*.yml.tmp"):  # bagel.save_graph's temporary name
+        tmp.unlink(missing_ok=True)
+
+
+def _newest_checkpoint(layout: RunLayout) -> Any:
+    """The run restored from the newest readable checkpoint, or None if there is none.
+
+    A damaged checkpoint is skipped with a warning; one of wrong content is an error.
+    """
+    from sabre import CheckpointError, Sabre
+
+    found = layout.checkpoint_files()
+    for path in reversed(found):
+        try:
+            sabre = Sabre.from_checkpoint(path)
+        except CheckpointError as exc:
+            if not exc.damaged:
+                raise
+            warnings.warn(f"{exc}; trying the checkpoint before it", RunWarning, stacklevel=3)
+            continue
+        if path != found[-1]:
+            warnings.warn(f"resuming from {path} (generation {sabre.generation})", RunWarning,
+                          stacklevel=3)
+        return sabre
+    old = sorted(layout.checkpoints.glob("gen_*.pkl"))
+    if old and not found:
+        raise RunError(f"{old[-1]}: a pickle checkpoint of an older pybolero; it is not loaded "
+                       "because unpickling can run code (start the run again with --config "
+                       f"{layout.config})")
+    return None
+
+
+def _first_difference(old: Any, new: Any, path: tuple = ()) -> tuple | None:
+    """``(path, old value, new value)`` of the first key where two configurations differ."""
+    if path in RESUME_MAY_CHANGE:
+        return None
+    if isinstance(old, dict) and isinstance(new, dict):
+        for key in [*old, *(k for k in new if k not in old)]:
+            found = _first_difference(old.get(key), new.get(key), (*path, key))
+            if found is not None:
+                return found
+        return None
+    return None if old == new else (path, old, new)
+
+
+def _check_unchanged(layout: RunLayout, on_disk: EvolveConfig, stored: Any) -> None:
+    """Refuse an edit of ``config.yml`` since the checkpoint, except :data:`RESUME_MAY_CHANGE`."""
+    if stored is None:
+        return
+    found = _first_difference(stored, _as_json(on_disk.to_dict()))
+    if found is None:
+        return
+    path, old, new = found
+    from bolero_core.config import load
+
+    lines = load(layout.config).lines
+    line = next((lines[path[:n]] for n in range(len(path), 0, -1) if path[:n] in lines), None)
+    where = f"{layout.config}:{line}" if line is not None else str(layout.config)
+    raise RunError(f"{where}: {'.'.join(map(str, path))} was {old!r} when the run started and "
+                   f"is now {new!r}; a resumed run keeps its configuration (only the budget, "
+                   "the stop criteria, TimeLimit and KeepCheckpoints may change): undo the edit, "
+                   f"or start a new run with --config {layout.config}")

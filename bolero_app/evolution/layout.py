@@ -5,7 +5,7 @@
     RUN/
       config.yml            resolved configuration (Listing 2 shape, SABRE keys inline)
       metadata.json         package versions, seed, machine, start and end time, status
-      checkpoints/          gen_NNNN.pkl, atomic, the last few kept
+      checkpoints/          gen_NNNN.zip (JSON and BAGEL YAML, no pickle), atomic, the last few kept
       logbook.csv           one row per generation (DEAP logbook + wall time)
       fitness_log.csv       one row per evaluation: generation, id, fitness, every metric
       species.csv           one row per species and generation: size, best fitness
@@ -25,11 +25,16 @@ from typing import Any
 
 from bolero_core.errors import BoleroError
 
-__all__ = ["RunLayout", "RunError", "is_run_folder", "resolve_graph", "read_csv", "read_json"]
+__all__ = ["RunLayout", "RunError", "RunWarning", "is_run_folder", "resolve_graph", "read_csv",
+           "read_json"]
 
 
 class RunError(BoleroError):
     """A results folder is missing, incomplete or unreadable."""
+
+
+class RunWarning(UserWarning):
+    """Something about a results folder that the run worked around (a damaged checkpoint)."""
 
 
 @dataclass(frozen=True)
@@ -92,25 +97,16 @@ class RunLayout:
         return self.root / "report"
 
     def checkpoint(self, generation: int) -> Path:
-        """Checkpoint written after ``generation`` completed generations."""
-        return self.checkpoints / f"gen_{generation:04d}.pkl"
+        """Checkpoint written after ``generation`` completed generations (0: before the first)."""
+        return self.checkpoints / f"gen_{generation:04d}.zip"
+
+    def checkpoint_files(self) -> list[Path]:
+        """The checkpoints in the folder, oldest first."""
+        return sorted(self.checkpoints.glob("gen_*.zip"))
 
     def generation_best(self, generation: int, flat: bool = False) -> Path:
         """Best graph of a generation (0-based), or its c_bagel version."""
         return self.best_dir / f"gen_{generation:04d}{'_flat' if flat else ''}.yml"
-
-    def latest_checkpoint(self) -> Path:
-        """The checkpoint with the most generations.
-
-        Raises
-        ------
-        RunError
-            If the folder has none.
-        """
-        found = sorted(self.checkpoints.glob("gen_*.pkl"))
-        if not found:
-            raise RunError(f"{self.root}: no checkpoint in {self.checkpoints} to resume from")
-        return found[-1]
 
 
 def is_run_folder(path: str | Path) -> bool:

@@ -1,12 +1,18 @@
-"""Showing an evolution's progress on the terminal (rich), or as one line per generation."""
+"""Showing an evolution's progress on the terminal (rich), or as one line per generation.
+
+Both displays take SABRE's :class:`sabre.GenerationReport` after every generation (the
+speed and collision of the best individual are its ``mean_speed`` and ``collided``
+metrics).
+"""
 
 from __future__ import annotations
 
 import math
 import time
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from .evolve import GenerationInfo
+if TYPE_CHECKING:
+    from sabre import GenerationReport
 
 __all__ = ["LiveProgress", "LineProgress", "format_duration", "progress_table"]
 
@@ -21,20 +27,21 @@ def format_duration(seconds: float | None) -> str:
     return f"{h}:{m:02d}:{s:02d}" if h else f"{m}:{s:02d}"
 
 
-def _budget(info: GenerationInfo) -> str:
+def _budget(info: GenerationReport) -> str:
     text = f"{info.evaluations}"
     if info.max_evaluations is not None:
         text += f" / {info.max_evaluations}"
     return text
 
 
-def _speed(info: GenerationInfo) -> str:
-    if not math.isfinite(info.best_speed):
+def _speed(info: GenerationReport) -> str:
+    speed = float(info.best_metrics.get("mean_speed", math.nan))
+    if not math.isfinite(speed):
         return "-"
-    return f"{info.best_speed:.3f} m/s" + (" (collided)" if info.best_collided else "")
+    return f"{speed:.3f} m/s" + (" (collided)" if info.best_metrics.get("collided") else "")
 
 
-def progress_table(info: GenerationInfo | None, title: str, started: float,
+def progress_table(info: GenerationReport | None, title: str, started: float,
                    note: str = "") -> Any:
     """A rich table of the latest progress (``info`` None before the first generation)."""
     from rich.table import Table
@@ -55,7 +62,7 @@ def progress_table(info: GenerationInfo | None, title: str, started: float,
         table.add_row("best fitness", f"{info.best_fitness:.6g}")
         table.add_row("median fitness", f"{info.median_fitness:.6g}")
         table.add_row("best forward speed", _speed(info))
-        table.add_row("species", str(info.species))
+        table.add_row("species", str(info.n_species))
         table.add_row("evaluations/s", f"{info.evaluations_per_second:.2f}")
         table.add_row("elapsed", format_duration(elapsed))
         left = None if info.time_left is None else max(0.0, info.time_left - (elapsed - info.elapsed))
@@ -68,7 +75,7 @@ def progress_table(info: GenerationInfo | None, title: str, started: float,
 class LiveProgress:
     """A live rich table on the stderr console, refreshed while a generation is evaluated.
 
-    Use as a context manager; call the object with each :class:`GenerationInfo`.
+    Use as a context manager; call the object with each :class:`GenerationReport`.
     """
 
     def __init__(self, console: Any, title: str) -> None:
@@ -77,7 +84,7 @@ class LiveProgress:
         self.console = console
         self.title = title
         self.started = time.monotonic()
-        self.info: GenerationInfo | None = None
+        self.info: GenerationReport | None = None
         self.note = ""
         self._live = Live(console=console, refresh_per_second=2, transient=False,
                           get_renderable=self._render)
@@ -92,7 +99,7 @@ class LiveProgress:
     def __exit__(self, *exc: Any) -> None:
         self._live.__exit__(*exc)
 
-    def __call__(self, info: GenerationInfo) -> None:
+    def __call__(self, info: GenerationReport) -> None:
         self.info = info
 
     def set_note(self, note: str) -> None:
@@ -112,10 +119,10 @@ class LineProgress:
     def __exit__(self, *exc: Any) -> None:
         return None
 
-    def __call__(self, info: GenerationInfo) -> None:
+    def __call__(self, info: GenerationReport) -> None:
         self.console.print(
             f"gen {info.generation}: evals {_budget(info)}, best {info.best_fitness:.6g}, "
-            f"median {info.median_fitness:.6g}, speed {_speed(info)}, species {info.species}, "
+            f"median {info.median_fitness:.6g}, speed {_speed(info)}, species {info.n_species}, "
             f"{info.evaluations_per_second:.2f} evals/s, elapsed {format_duration(info.elapsed)}, "
             f"left {format_duration(info.time_left)}", highlight=False, soft_wrap=True)
 

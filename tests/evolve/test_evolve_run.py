@@ -35,7 +35,7 @@ def test_results_folder_is_complete():
                  run.best_flat, run.summary, run.generation_best(0), run.generation_best(1),
                  run.generation_best(0, flat=True), run.generation_best(1, flat=True)):
         assert path.is_file(), path
-    assert sorted(p.name for p in run.checkpoints.iterdir()) == ["gen_0001.pkl", "gen_0002.pkl"]
+    assert sorted(p.name for p in run.checkpoints.iterdir()) == ["gen_0001.zip", "gen_0002.zip"]
 
     meta = json.loads(run.metadata.read_text())
     for key in ("seed", "hostname", "cpu_count", "start_time", "end_time", "load_average"):
@@ -122,7 +122,7 @@ def test_stop_flag_ends_the_run_after_a_checkpoint(tmp_path):
     summary = run.run(progress=progress, stop=flag)
     assert seen == [0]
     assert summary["status"] == "interrupted" and summary["generations"] == 1
-    assert (tmp_path / "run" / "checkpoints" / "gen_0001.pkl").is_file()
+    assert (tmp_path / "run" / "checkpoints" / "gen_0001.zip").is_file()
     meta = json.loads((tmp_path / "run" / "metadata.json").read_text())
     assert meta["status"] == "interrupted" and meta["stop_reason"] == "test stop"
 
@@ -175,7 +175,7 @@ def test_resume_after_a_crash_before_the_checkpoint_cuts_the_logs(capsys, tmp_pa
     full = tiny_run()
     crashed = tmp_path / "crashed"
     shutil.copytree(full, crashed)
-    (crashed / "checkpoints" / "gen_0002.pkl").unlink()  # generation 1 logged, not checkpointed
+    (crashed / "checkpoints" / "gen_0002.zip").unlink()  # generation 1 logged, not checkpointed
     code, _, err = run_cli(capsys, "evolve", "--resume", crashed, "--workers", "1", "--quiet")
     assert code == 0, err
     assert (crashed / "fitness_log.csv").read_text() == (full / "fitness_log.csv").read_text()
