@@ -4,8 +4,13 @@ environment's."""
 
 from __future__ import annotations
 
+import os
 import pickle
 import shutil
+import signal
+import subprocess
+import sys
+import time
 import warnings
 from pathlib import Path
 
@@ -66,6 +71,28 @@ def test_a_run_killed_in_generation_0_resumes_from_its_first_checkpoint(capsys, 
         run.run()
     layout = RunLayout(folder)
     assert [p.name for p in layout.checkpoint_files()] == ["gen_0000.zip"]
+    code, err = _resume(capsys, folder)
+    assert code == 0, err
+    _same_results(folder)
+
+
+def test_kill_9_of_the_whole_process_group_then_resume_is_bit_identical(capsys, tmp_path):
+    config = write_tiny_config(tmp_path)
+    folder = tmp_path / "killed"
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "bolero_app.cli", "evolve", "--config", str(config),
+         "--max-generations", "2", "--workers", "1", "--out", str(folder), "--quiet"],
+        stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, start_new_session=True)
+    first = RunLayout(folder).checkpoint(1)
+    deadline = time.monotonic() + 300
+    while not first.is_file() and proc.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.02)
+    assert first.is_file(), proc.stderr.read() if proc.poll() is not None else "timed out"
+    os.killpg(proc.pid, signal.SIGKILL)  # while generation 1 is evaluated (about 3 s)
+    proc.wait()
+    proc.stderr.close()
+    assert proc.returncode == -signal.SIGKILL
+    assert not RunLayout(folder).checkpoint(2).is_file()
     code, err = _resume(capsys, folder)
     assert code == 0, err
     _same_results(folder)
