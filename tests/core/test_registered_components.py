@@ -45,10 +45,15 @@ ARGUMENTS = {
     "promp_behavior": lambda: {"n_features": 5},
     "dummy_behavior": lambda: {"initial_params": [0.5, -0.5]},  # none until they are given
     "sabre_behavior_search": lambda: {"population_size": 3},  # compiling graphs is slow
+    # the shipped CPG (the default, an empty graph, is the BOLeRo conformance case)
+    "graph_behavior": lambda: {"graph": "easy4_cpg.yml"},
+    "open_loop_graph_behavior": lambda: {"graph": "easy4_cpg.yml"},
 }
 # name -> (n_inputs, n_outputs) for behaviours with fixed sizes
 BEHAVIOR_SIZES = {"dmp_behavior": (6, 6), "cartesian_dmp_behavior": (7, 7),
-                  "dmp_sequence": (6, 6), "promp_behavior": (4, 4), "dummy_behavior": (0, 2)}
+                  "dmp_sequence": (6, 6), "promp_behavior": (4, 4), "dummy_behavior": (0, 2),
+                  "graph_behavior": (0, 16),  # the CPG has no inputs and 16 joint targets
+                  "open_loop_graph_behavior": (3, 16)}  # any observations, ignored
 # name -> environment (registered name, arguments) a behaviour search is run in
 SEARCH_ENVIRONMENTS = {
     "monte_carlo_rl": ("gymnasium_environment", {"env_name": "FrozenLake-v1", "seed": 0,
