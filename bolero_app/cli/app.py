@@ -1,13 +1,19 @@
-"""Root typer application; command groups register themselves in :mod:`.commands`."""
+"""The ``bolero`` typer application, assembled here from the command modules.
+
+Each command module holds plain functions (options and one call into ``bolero_app``) and
+imports only :mod:`.output`; this module alone knows them all and registers each under its
+name, in the order ``bolero --help`` lists them. Nothing imports this module but
+:mod:`bolero_app.cli`, so there is no import cycle.
+"""
 
 from __future__ import annotations
 
 import typer
-from rich.console import Console
 
-__all__ = ["app", "console", "is_user_error", "USER_ERROR_MODULES"]
+from . import env, evolve, graph, graph_cpg, graph_export, plot_cpg, plot_run, run
+from .output import console, is_user_error
 
-console = Console(stderr=True)
+__all__ = ["app", "console", "is_user_error"]
 
 app = typer.Typer(
     name="bolero",
@@ -17,17 +23,6 @@ app = typer.Typer(
     pretty_exceptions_enable=False,
 )
 
-# Errors from these packages that derive from ValueError are user errors.
-USER_ERROR_MODULES = ("bagel", "sabre", "locomotion_env", "bolero_core", "bolero_app")
-
-
-def is_user_error(exc: BaseException) -> bool:
-    """True for an error caused by bad input (one red line, exit 2), not a bug."""
-    if isinstance(exc, FileNotFoundError | IsADirectoryError | PermissionError):
-        return True
-    module = type(exc).__module__.split(".")[0]
-    return isinstance(exc, ValueError) and module in USER_ERROR_MODULES
-
 
 @app.callback()
 def _root(
@@ -36,8 +31,32 @@ def _root(
     """Behaviour learning for legged robots."""
 
 
-# Command groups: importing them registers their commands on ``app``.
-from . import env, evolve, graph, plot, run  # noqa: E402, F401, I001
-from . import graph_cpg, plot_cpg  # noqa: E402, F401
-from . import plot_run  # noqa: E402, F401
-from . import graph_export  # noqa: E402, F401
+app.command("eval")(env.eval_cmd)
+app.command("replay")(env.replay_cmd)
+app.command("evolve")(evolve.evolve_cmd)
+app.command("report")(evolve.report_cmd)
+app.command("run")(run.run_cmd)
+
+graph_app = typer.Typer(help="Work with BAGEL graph files.", no_args_is_help=True)
+graph_app.command("validate")(graph.validate_cmd)
+graph_app.command("info")(graph.info_cmd)
+graph_app.command("run")(graph.run_cmd)
+graph_app.command("dot")(graph.dot_cmd)
+graph_app.command("draw")(graph.draw_cmd)
+graph_app.command("flatten")(graph.flatten_cmd)
+graph_app.command("schema")(graph.schema_cmd)
+graph_app.command("export")(graph_export.export_cmd)
+new_app = typer.Typer(help="Write new graph files from templates.", no_args_is_help=True)
+new_app.command("cpg")(graph_cpg.new_cpg_cmd)
+graph_app.add_typer(new_app, name="new")
+app.add_typer(graph_app, name="graph")
+
+plot_app = typer.Typer(help="Plot CPG patterns, learning curves and gaits.", no_args_is_help=True)
+plot_app.command("cpg")(plot_cpg.plot_cpg_cmd)
+plot_app.command("learning-curve")(plot_run.learning_curve_cmd)
+plot_app.command("species")(plot_run.species_cmd)
+plot_app.command("gait")(plot_run.gait_cmd)
+plot_app.command("joints")(plot_run.joints_cmd)
+plot_app.command("body")(plot_run.body_cmd)
+plot_app.command("sideview")(plot_run.sideview_cmd)
+app.add_typer(plot_app, name="plot")

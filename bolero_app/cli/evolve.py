@@ -12,7 +12,7 @@ from pathlib import Path
 
 import typer
 
-from .app import app, console
+from .output import console
 
 __all__ = ["evolve_cmd", "report_cmd"]
 
@@ -42,13 +42,12 @@ def _final_message(run, summary: dict) -> str:
             f"(plots and video: bolero report {run.layout.root})")
 
 
-@app.command("evolve")
 def evolve_cmd(
     config: Path = typer.Option(None, "--config", "-c",
                                 help="Evolve configuration (Listing 2 shape); default: the "
                                      "embedded EASY4 CPG setup (docs/evolve.md)."),
     workers: int = typer.Option(None, "--workers", "-j", min=1,
-                                help="Local worker processes [default: all cores]."),
+                                help="Local worker processes.", show_default="all cores"),
     dask: str = typer.Option(None, "--dask", help="Evaluate on Dask: local:N or tcp://HOST:PORT."),
     max_evaluations: int = typer.Option(None, "--max-evaluations", "-n", min=1,
                                         help="Evaluation budget (overrides the config)."),
@@ -58,8 +57,8 @@ def evolve_cmd(
                                      help="Wall-time limit of this session in minutes, 0 for "
                                           "none (overrides the config)."),
     seed: int = typer.Option(None, "--seed", "-s", min=0, help="Run seed (overrides the config)."),
-    out: Path = typer.Option(None, "--out", "-o",
-                             help="Results folder [default: runs/evolve-<timestamp>]."),
+    out: Path = typer.Option(None, "--out", "-o", help="Results folder.",
+                             show_default="runs/evolve-<timestamp>"),
     resume: Path = typer.Option(None, "--resume", help="Continue the run in this results folder."),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress display."),
 ) -> None:
@@ -113,7 +112,6 @@ def evolve_cmd(
     typer.echo(str(run.layout.root))
 
 
-@app.command("report")
 def report_cmd(
     run: Path = typer.Argument(..., help="Results folder of bolero evolve."),
     seconds: float = typer.Option(4.0, "--seconds", min=0.5, help="Simulated seconds of video."),

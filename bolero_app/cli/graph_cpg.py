@@ -6,16 +6,11 @@ from pathlib import Path
 
 import typer
 
-from .app import console
-from .graph import graph_app
+from .output import console
 
-__all__ = ["new_app"]
-
-new_app = typer.Typer(help="Write new graph files from templates.", no_args_is_help=True)
-graph_app.add_typer(new_app, name="new")
+__all__ = ["new_cpg_cmd"]
 
 
-@new_app.command("cpg")
 def new_cpg_cmd(
     output: Path = typer.Option(..., "--output", "-o", help="Graph file to write (.yml)."),
     legs: int = typer.Option(4, "--legs", min=1, help="Number of legs L."),
@@ -35,18 +30,10 @@ def new_cpg_cmd(
     Outputs are named {leg}_{joint} (EASY4's fl fr rl rr and hip_yaw hip_roll hip_pitch knee
     for 4 legs of 4 joints); every tunable value is declared with its bounds.
     """
-    from bagel import save_graph
-    from bagel.cpg import new_controller
+    from ..graph_templates import write_cpg_controller
 
-    if output.exists() and not force:
-        from bagel import BagelError
-
-        raise BagelError(f"{output} exists already (use --force to overwrite it)")
-    graph = new_controller(legs, joints_per_leg, kernels, frequency=frequency, duty=duty,
-                           frequency_input=frequency_input)
-    save_graph(graph, output)
-    from bagel import ParameterView
-
-    n = len(ParameterView(graph, declared_only=True))
+    graph, n = write_cpg_controller(output, legs, joints_per_leg, kernels, frequency=frequency,
+                                    duty=duty, frequency_input=frequency_input, force=force)
     console.print(f"wrote {output}: {legs} legs x {joints_per_leg} joints x {kernels} kernels, "
-                  f"{len(graph.output_names)} outputs, {n} declared parameters", highlight=False)
+                  f"{len(graph.output_names)} outputs, {n} declared parameters", highlight=False,
+                  soft_wrap=True)

@@ -6,13 +6,11 @@ from pathlib import Path
 
 import typer
 
-from .app import console
-from .graph import graph_app
+from .output import wrote
 
 __all__ = ["export_cmd"]
 
 
-@graph_app.command("export")
 def export_cmd(
     source: str = typer.Argument(..., help="Graph file (.yml), or a results folder (its best graph)."),
     output: Path = typer.Option(..., "--output", "-o", help="The YAML file to write."),
@@ -25,5 +23,4 @@ def export_cmd(
         raise typer.BadParameter("choose the format: --c-bagel")
     from ..evolution.export import export_c_bagel
 
-    path = export_c_bagel(source, output)
-    console.print(f"wrote {path}", highlight=False, soft_wrap=True)
+    wrote(export_c_bagel(source, output))

@@ -6,13 +6,11 @@ from pathlib import Path
 
 import typer
 
-from .app import console
-from .plot import plot_app
+from .output import wrote
 
 __all__ = ["plot_cpg_cmd"]
 
 
-@plot_app.command("cpg")
 def plot_cpg_cmd(
     graph: Path = typer.Argument(..., help="CPG controller graph (.yml)."),
     output: Path = typer.Option(..., "--output", "-o", help="Image file (.png, .pdf, .svg)."),
@@ -26,5 +24,4 @@ def plot_cpg_cmd(
     import bagel
     from bagel.cpg.plot import plot_cpg
 
-    path = plot_cpg(bagel.load_graph(graph), output, leg=leg, joint=joint, cycles=cycles)
-    console.print(f"wrote {path}", highlight=False)
+    wrote(plot_cpg(bagel.load_graph(graph), output, leg=leg, joint=joint, cycles=cycles))

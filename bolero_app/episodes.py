@@ -1,0 +1,97 @@
+"""One controller on the robot, for ``bolero eval``, ``bolero replay`` and the gait plots.
+
+The controller is named as a command names it (:mod:`bolero_app.graph_sources`): a graph
+file, a shipped graph or a results folder, simulated in ``--config``'s environment, else the
+run's own, else the default EASY4 30 s episode.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+import locomotion_env
+from locomotion_env.config import EnvConfig
+from locomotion_env.episode_record import EpisodeRecord, record_episode
+from locomotion_env.fitness import EpisodeMetrics
+from locomotion_env.robustness import default_perturbations, evaluate_robustness, summarise
+
+from .evolution.layout import is_run_folder, resolve_graph
+from .graph_sources import environment_of, load_controller
+
+__all__ = ["score", "check_robustness", "robustness_json", "replay_episode", "record_source"]
+
+
+def score(source: str | Path, config: str | Path | None = None, seed: int | None = None
+          ) -> tuple[float, EpisodeMetrics]:
+    """The paper's fitness of ``source`` and every term of it (``bolero eval``).
+
+    Parameters
+    ----------
+    source : str or Path
+        Graph file, shipped graph name or results folder.
+    config : str or Path, optional
+        Environment configuration file.
+    seed : int, optional
+        Seed of the start-pose noise (used when the configuration has noise).
+    """
+    return locomotion_env.evaluate(load_controller(source), environment_of(source, config), seed)
+
+
+def check_robustness(source: str | Path, config: str | Path | None, n_poses: int
+                     ) -> tuple[list[dict[str, Any]], list[dict[str, Any]]]:
+    """Score ``source`` under the robustness changes (``bolero eval --robust N``).
+
+    Ground friction 0.7 and 0.9, a 10 % heavier torso and ``n_poses`` start poses with
+    0.05 rad of noise (:func:`locomotion_env.robustness.default_perturbations`).
+
+    Returns
+    -------
+    episodes : list of dict
+        One per evaluation (:func:`~locomotion_env.robustness.evaluate_robustness`).
+    summary : list of dict
+        One per condition (:func:`~locomotion_env.robustness.summarise`).
+    """
+    rows = evaluate_robustness(load_controller(source), environment_of(source, config),
+                               default_perturbations(n_poses))
+    return rows, summarise(rows)
+
+
+def robustness_json(episodes: list[dict[str, Any]], summary: list[dict[str, Any]]) -> str:
+    """``{"episodes": [...], "summary": [...]}`` as JSON text."""
+    return json.dumps({"episodes": episodes, "summary": summary}, indent=1)
+
+
+def replay_episode(source: str | Path, config: str | Path | None = None,
+                   seconds: float | None = None, seed: int | None = None) -> EpisodeRecord:
+    """Simulate ``source`` once, keeping every physics state (``bolero replay``).
+
+    Parameters
+    ----------
+    seconds : float, optional
+        Simulate only this long (s); default the whole episode.
+    """
+    env = _environment(source, config)
+    return record_episode(load_controller(source), env, seconds=seconds, seed=seed)
+
+
+def record_source(source: str | Path, config: str | Path | None = None,
+                  seconds: float | None = None) -> EpisodeRecord:
+    """Simulate the graph of ``source`` and record the episode (the gait plots).
+
+    A results folder's best graph runs in the run's environment (unless ``config`` is
+    given) and is then labelled ``best of RUN``.
+    """
+    import bagel
+
+    graph_file = resolve_graph(source)
+    env = _environment(source, config)
+    own = config is None and is_run_folder(source)
+    label = f"best of {Path(source).name}" if own else graph_file.name
+    return record_episode(bagel.load_graph(graph_file), env, seconds=seconds, label=label)
+
+
+def _environment(source: str | Path, config: str | Path | None) -> EnvConfig | None:
+    path = environment_of(source, config)
+    return None if path is None else locomotion_env.load_env_config(path)

@@ -1,0 +1,62 @@
+"""The figures of ``bolero plot``, written to files: check the name, get the data, plot.
+
+Run figures read a results folder's CSV logs (:mod:`bolero_app.evolution.plots`); episode
+figures simulate a graph first (:func:`bolero_app.episodes.record_source`,
+:mod:`bolero_app.evolution.episode_plots`). The image format follows the file name
+(.png, .svg, .pdf); a bad name is reported before any work is done.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+from .evolution import plots
+from .evolution.figures import check_figure_path
+
+__all__ = ["RUN_FIGURES", "EPISODE_FIGURES", "plot_run", "plot_episode"]
+
+#: ``bolero plot KIND RUN``: kind -> plot function of a results folder.
+RUN_FIGURES: dict[str, Callable[..., Any]] = {
+    "learning-curve": plots.plot_learning_curve,
+    "species": plots.plot_species,
+}
+#: ``bolero plot KIND GRAPH_OR_RUN``: the figures of a recorded episode
+#: (``plot_KIND`` of :mod:`bolero_app.evolution.episode_plots`).
+EPISODE_FIGURES = ("gait", "joints", "body", "sideview")
+
+
+def plot_run(kind: str, run: str | Path, output: str | Path) -> Path:
+    """Write the figure ``kind`` (a key of :data:`RUN_FIGURES`) of a results folder."""
+    output = check_figure_path(output)
+    RUN_FIGURES[kind](run, output)
+    return output
+
+
+def plot_episode(kind: str, source: str | Path, output: str | Path, *,
+                 config: str | Path | None = None, seconds: float | None = None,
+                 **options: Any) -> Path:
+    """Simulate ``source`` and write the figure ``kind`` (one of :data:`EPISODE_FIGURES`).
+
+    Parameters
+    ----------
+    source : str or Path
+        Graph file, shipped graph name or results folder (its best graph).
+    config : str or Path, optional
+        Environment configuration [default: the run's, or EASY4 30 s].
+    seconds : float, optional
+        Simulated seconds [default: the whole episode].
+    **options
+        Passed to the plot function (``window=(start, end)`` in s; ``frames``, ``start``).
+    """
+    # imported here: they load MuJoCo (seconds), which the run figures do without
+    from .episodes import record_source
+    from .evolution import episode_plots
+
+    if kind not in EPISODE_FIGURES:
+        raise ValueError(f"unknown episode figure {kind!r}; one of {', '.join(EPISODE_FIGURES)}")
+    output = check_figure_path(output)
+    plot = getattr(episode_plots, f"plot_{kind.replace('-', '_')}")
+    plot(record_source(source, config, seconds), output, **options)
+    return output
