@@ -9,25 +9,23 @@ from __future__ import annotations
 import reprlib
 from typing import Any
 
-__all__ = ["BoleroError", "ConfigError", "RegistryError", "brief"]
+__all__ = ["BoleroError", "KeyedError", "ConfigError", "RegistryError", "brief"]
 
 
 class BoleroError(ValueError):
     """Root of every error that bolero_core raises on bad user input."""
 
 
-class ConfigError(BoleroError):
-    """A configuration file or dictionary is malformed.
-
-    The message names the file (when there is one), the line, the section and the key.
+class KeyedError:
+    """Mixin of an error about one key, whose message may not carry the file and line yet.
 
     Parameters
     ----------
     message : str
         What is wrong.
     key : str, optional
-        The offending key, when the message does not carry the file and line yet (the
-        caller that knows where the key was written adds them).
+        The offending key (dotted for a nested one); the caller that knows where the key
+        was written adds the file and line.
 
     Attributes
     ----------
@@ -38,6 +36,14 @@ class ConfigError(BoleroError):
     def __init__(self, message: str, key: str | None = None) -> None:
         super().__init__(message)
         self.key = key
+
+
+class ConfigError(KeyedError, BoleroError):
+    """A configuration file or dictionary is malformed.
+
+    The message names the file (when there is one), the line, the section and the key
+    (``key``: see :class:`KeyedError`).
+    """
 
 
 class RegistryError(BoleroError):

@@ -7,6 +7,8 @@ so that the ``bolero`` command line prints it as one line and exits with status 
 
 from __future__ import annotations
 
+from bolero_core.errors import KeyedError
+
 __all__ = [
     "LocomotionError",
     "EnvConfigError",
@@ -19,26 +21,13 @@ class LocomotionError(ValueError):
     """Root of the errors that locomotion_env raises on bad input."""
 
 
-class EnvConfigError(LocomotionError):
+class EnvConfigError(KeyedError, LocomotionError):
     """A configuration key or value is wrong; the message names the key (and file and line).
 
-    Parameters
-    ----------
-    message : str
-        The whole message.
-    key : str, optional
-        The CamelCase key at fault (``"MaxTime"``), so that a caller that knows where the
-        key was written (a learning configuration) can name that file and line.
-
-    Attributes
-    ----------
-    key : str or None
-        As given.
+    Its ``key`` (:class:`bolero_core.errors.KeyedError`) is the CamelCase key at fault
+    (``"MaxTime"``), so that a caller that knows where the key was written (a learning
+    configuration) can name that file and line.
     """
-
-    def __init__(self, message: str, key: str | None = None) -> None:
-        super().__init__(message)
-        self.key = key
 
 
 class RobotModelError(LocomotionError):

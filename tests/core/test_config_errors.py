@@ -39,21 +39,6 @@ def write(folder: Path, text: str, name: str = "learning.yml") -> Path:
 
 
 @pytest.fixture
-def cli_error(cli):
-    """``cli_error(*args)``: run ``bolero ARGS``, check exit status 2 and exactly one line of
-    output, and return that line."""
-    def run(*args) -> str:
-        code, out, err = cli(*args)
-        assert code == 2, err
-        lines = (out + err).strip().splitlines()
-        assert len(lines) == 1, lines
-        assert "Traceback" not in lines[0]
-        return lines[0]
-
-    return run
-
-
-@pytest.fixture
 def run_error(cli_error, tmp_path):
     """``run_error(text)``: write ``learning.yml``, run ``bolero run`` on it; (path, line)."""
     def run(text: str) -> tuple[Path, str]:

@@ -16,20 +16,6 @@ from bolero_core.environment.objective_functions import ObjectiveFunction
 from bolero_core.errors import ConfigError, RegistryError
 
 
-@pytest.fixture
-def cli_error(cli):
-    """``cli_error(*args)``: run ``bolero ARGS``, check exit status 2 and exactly one line of
-    output, and return that line."""
-    def run(*args) -> str:
-        code, out, err = cli(*args)
-        assert code == 2, err
-        lines = (out + err).strip().splitlines()
-        assert len(lines) == 1, lines
-        return lines[0]
-
-    return run
-
-
 def test_os_system_in_a_config_does_not_run(tmp_path):
     marker = tmp_path / "FILE"
     config = tmp_path / "learning.yml"
