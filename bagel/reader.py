@@ -109,6 +109,7 @@ class GraphReader:
         self.cache: dict[Path, tuple[Graph, int, int]] = {}
         self.depth = 0  # sub-graph level of the file being parsed (0: the top)
         self.notes: list[str] = []
+        self.off_path: dict[Path, tuple[int, int]] = {}  # file -> (note index, uses)
 
     # -------------------------------------------------------------- sub-graphs
     def load_child(self, name: str, base_dir: Path | None,
@@ -140,10 +141,21 @@ class GraphReader:
             raise _FileError(f"the graph expands to more than {MAX_GRAPH_NODES} nodes with its "
                              "sub-graph instances (bagel.limits.MAX_GRAPH_NODES)")
         if not _next_to(name, base_dir, path):
-            self.notes.append(f"sub-graph file {name!r} was found at {shown_path(path)}; c_bagel "
-                              "looks only next to the including file (or at an absolute path "
-                              "without '~') and cannot load it")
+            self.note_off_path(name, path)
         return graph.copy(), count, levels
+
+    def note_off_path(self, name: str, path: Path) -> None:
+        """Note (once per file, counting the nodes) that c_bagel would not find ``path``."""
+        index, uses = self.off_path.get(path, (len(self.notes), 0))
+        self.off_path[path] = (index, uses + 1)
+        text = (f"sub-graph file {name!r} was found at {shown_path(path)}; c_bagel looks only "
+                "next to the including file (or at an absolute path without '~') and cannot "
+                "load it (bolero graph export --c-bagel writes one flat file)")
+        if uses == 0:
+            self.notes.append(text)
+        else:
+            head = self.notes[index].split("sub-graph file ", 1)[0]
+            self.notes[index] = f"{head}{text}; {uses + 1} nodes use it"
 
     @staticmethod
     def too_deep() -> str:
@@ -282,8 +294,8 @@ class GraphReader:
             except _FileError as exc:
                 raise err(str(exc), "subgraph_name") from None
             if len(self.notes) > n_notes and self.notes[-1].startswith("sub-graph file"):
-                self.notes[-1] = f"{source}:{line_of(keys['subgraph_name'][1])}: {label}: " \
-                                 + self.notes[-1]
+                where = f"{source}:{line_of(keys['subgraph_name'][1])}"
+                self.notes[-1] = f"{where}: {label}: {self.notes[-1]}"
             size, levels = 1 + child_size, 1 + child_levels
         elif "subgraph_name" in keys:
             node.extra["subgraph_name"] = to_python(keys["subgraph_name"][1])

@@ -15,29 +15,44 @@ from bolero_data import find_graph
 
 from .evolution.layout import RunLayout, is_run_folder, resolve_graph
 
-__all__ = ["load_graph_file", "check_graph_files", "load_controller", "environment_of"]
+__all__ = ["load_graph_file", "check_graph_files", "c_bagel_report", "load_controller",
+           "environment_of"]
 
 
-def load_graph_file(path: str | Path, search_path: Iterable[str | Path] | None = None
-                    ) -> bagel.Graph:
+def load_graph_file(path: str | Path, search_path: Iterable[str | Path] | None = None,
+                    allowed_dirs: Iterable[str | Path] | None = None) -> bagel.Graph:
     """Load a graph file with optional extra sub-graph folders (the ``bolero graph`` commands).
 
     A name that is not a file here is looked up among the shipped graphs, so
     ``bolero graph info easy4_cpg.yml`` works on any install; a missing file keeps its own
-    name, so the error names what the user typed.
+    name, so the error names what the user typed. ``allowed_dirs`` are extra folders
+    sub-graph files may be read from (``--allow-dir``, :mod:`bagel.subgraph_files`).
     """
     path = find_graph(path) or path
-    return bagel.load_graph(path, search_path=list(search_path or []) or None)
+    return bagel.load_graph(path, search_path=list(search_path or []) or None,
+                            allowed_dirs=list(allowed_dirs or []) or None)
+
+
+def c_bagel_report(path: str | Path, search_path: Iterable[str | Path] | None = None,
+                   allowed_dirs: Iterable[str | Path] | None = None) -> list:
+    """What c_bagel would not load or would compute differently in a graph file
+    (:func:`bagel.portability.c_bagel_problems`; ``bolero graph validate --c-bagel``)."""
+    from bagel.portability import c_bagel_problems
+
+    path = find_graph(path) or path
+    return c_bagel_problems(path, list(search_path or []) or None,
+                            list(allowed_dirs or []) or None)
 
 
 def check_graph_files(paths: Iterable[str | Path],
-                      search_path: Iterable[str | Path] | None = None
+                      search_path: Iterable[str | Path] | None = None,
+                      allowed_dirs: Iterable[str | Path] | None = None
                       ) -> Iterator[tuple[Path, bagel.BagelError | None]]:
     """Load and validate each file; yield ``(path, None)`` or ``(path, the error)``."""
     folders = list(search_path or [])
     for path in paths:
         try:
-            bagel.validate(load_graph_file(path, folders))
+            bagel.validate(load_graph_file(path, folders, allowed_dirs))
         except bagel.BagelError as exc:
             yield Path(path), exc
         else:

@@ -18,21 +18,37 @@ __all__ = ["validate_cmd", "info_cmd", "run_cmd", "dot_cmd", "draw_cmd", "flatte
            "schema_cmd"]
 
 _SEARCH_HELP = "Extra folder to look up sub-graph files in (repeatable)."
+_ALLOW_HELP = ("Extra folder sub-graph files may be read from, besides the graph's own folder "
+               "tree, the search path and the shipped library (repeatable).")
 
 
 def validate_cmd(
     files: list[Path] = typer.Argument(..., help="Graph files (.yml) to check."),
     search_path: list[Path] = typer.Option(None, "--search-path", "-I", help=_SEARCH_HELP),
+    allow_dir: list[Path] = typer.Option(None, "--allow-dir", help=_ALLOW_HELP),
+    c_bagel: bool = typer.Option(False, "--c-bagel",
+                                 help="Also list, one line each, what c_bagel would not load "
+                                      "or would compute differently (MEDIAN ports as notes)."),
 ) -> None:
-    """Check graph files: print OK per valid file, one error line per invalid file (exit 2)."""
+    """Check graph files: print OK per valid file, one error line per invalid file (exit 2).
+
+    With --c-bagel a file is OK only if c_bagel would also load it and compute the same.
+    """
     from rich.markup import escape
 
-    from ..graph_sources import check_graph_files
+    from ..graph_sources import c_bagel_report, check_graph_files
 
     failed = 0
-    for path, error in check_graph_files(files, search_path):
-        if error is None:
+    for path, error in check_graph_files(files, search_path, allow_dir):
+        problems = [] if error is not None or not c_bagel else \
+            c_bagel_report(path, search_path, allow_dir)
+        for p in problems:
+            label = "[red]c_bagel:[/red]" if p.fatal else "[yellow]note:[/yellow]"
+            console.print(f"{label} {escape(p.text)}", highlight=False, soft_wrap=True)
+        if error is None and not any(p.fatal for p in problems):
             typer.echo(f"OK {path}")
+        elif error is None:
+            failed += 1
         else:
             failed += 1
             console.print(f"[red]error:[/red] {escape(str(error))}", highlight=False,
@@ -44,13 +60,14 @@ def validate_cmd(
 def info_cmd(
     file: Path = typer.Argument(..., help="Graph file (.yml)."),
     search_path: list[Path] = typer.Option(None, "--search-path", "-I", help=_SEARCH_HELP),
+    allow_dir: list[Path] = typer.Option(None, "--allow-dir", help=_ALLOW_HELP),
 ) -> None:
     """Show inputs, outputs, node and edge counts, the delay edges and the parameters."""
     from ..graph_sources import load_graph_file
     from ..tables import graph_summary_tables
 
     out = stdout_console()
-    for table in graph_summary_tables(load_graph_file(file, search_path), title=str(file)):
+    for table in graph_summary_tables(load_graph_file(file, search_path, allow_dir), title=str(file)):
         out.print(table)
 
 
@@ -68,6 +85,7 @@ def run_cmd(
     plot: Path = typer.Option(None, "--plot", metavar="OUT.png", help="Plot the outputs."),
     backend: str = typer.Option("compiled", help="Evaluator: compiled or interpreter."),
     search_path: list[Path] = typer.Option(None, "--search-path", "-I", help=_SEARCH_HELP),
+    allow_dir: list[Path] = typer.Option(None, "--allow-dir", help=_ALLOW_HELP),
 ) -> None:
     """Run a graph from reset for some steps and print (or save) its outputs.
 
@@ -81,7 +99,7 @@ def run_cmd(
     from ..graph_sources import load_graph_file
     from ..tables import values_table
 
-    graph = load_graph_file(file, search_path)
+    graph = load_graph_file(file, search_path, allow_dir)
     values, missing = run_graph(graph, inputs or [], input_csv, steps, backend)
     if missing:
         console.print(f"inputs not given are 0: {', '.join(missing)}", highlight=False,
@@ -105,13 +123,14 @@ def dot_cmd(
     file: Path = typer.Argument(..., help="Graph file (.yml)."),
     output: Path = typer.Option(None, "--output", "-o", help="Write here instead of stdout."),
     search_path: list[Path] = typer.Option(None, "--search-path", "-I", help=_SEARCH_HELP),
+    allow_dir: list[Path] = typer.Option(None, "--allow-dir", help=_ALLOW_HELP),
 ) -> None:
     """Print the graph in Graphviz DOT format (render it with: dot -Tsvg); delays are dashed."""
     from bagel.dot import to_dot
 
     from ..graph_sources import load_graph_file
 
-    text = to_dot(load_graph_file(file, search_path))
+    text = to_dot(load_graph_file(file, search_path, allow_dir))
     if output is None:
         typer.echo(text, nl=False)
     else:
@@ -123,13 +142,14 @@ def draw_cmd(
     file: Path = typer.Argument(..., help="Graph file (.yml)."),
     output: Path = typer.Option(..., "--output", "-o", help="Image file (.png, .svg or .pdf)."),
     search_path: list[Path] = typer.Option(None, "--search-path", "-I", help=_SEARCH_HELP),
+    allow_dir: list[Path] = typer.Option(None, "--allow-dir", help=_ALLOW_HELP),
 ) -> None:
     """Draw the graph with matplotlib (layered layout; delay edges dashed)."""
     from bagel.draw import save_drawing
 
     from ..graph_sources import load_graph_file
 
-    save_drawing(load_graph_file(file, search_path), output, title=file.name)
+    save_drawing(load_graph_file(file, search_path, allow_dir), output, title=file.name)
     wrote(output)
 
 
@@ -137,13 +157,14 @@ def flatten_cmd(
     file: Path = typer.Argument(..., help="Graph file (.yml)."),
     output: Path = typer.Option(None, "--output", "-o", help="Write here instead of stdout."),
     search_path: list[Path] = typer.Option(None, "--search-path", "-I", help=_SEARCH_HELP),
+    allow_dir: list[Path] = typer.Option(None, "--allow-dir", help=_ALLOW_HELP),
 ) -> None:
     """Inline all sub-graphs: one graph file without SUBGRAPH nodes, computing the same."""
     import bagel
 
     from ..graph_sources import load_graph_file
 
-    flat = bagel.flatten(load_graph_file(file, search_path))
+    flat = bagel.flatten(load_graph_file(file, search_path, allow_dir))
     if output is None:
         typer.echo(flat.to_yaml_string(), nl=False)
     else:

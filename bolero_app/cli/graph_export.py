@@ -17,10 +17,15 @@ def export_cmd(
     c_bagel: bool = typer.Option(False, "--c-bagel",
                                  help="Flatten and keep only c_bagel's node types and keys "
                                       "(the only format so far; required)."),
+    allow_dir: list[Path] = typer.Option(
+        None, "--allow-dir", help="Extra folder sub-graph files may be read from (repeatable)."),
 ) -> None:
-    """Write a flattened graph with only c_bagel's node types and keys, every key written."""
+    """Write a flattened graph with only c_bagel's node types and keys, every key written.
+
+    A graph c_bagel would not run alike is refused; MEDIAN ports are warned about.
+    """
     if not c_bagel:
         raise typer.BadParameter("choose the format: --c-bagel")
     from ..evolution.export import export_c_bagel
 
-    wrote(export_c_bagel(source, output))
+    wrote(export_c_bagel(source, output, allowed_dirs=allow_dir or None))

@@ -111,7 +111,8 @@ def _check_portable(flat: Any) -> None:
         warnings.warn(f"c_bagel differs here: {problem.text}", BagelWarning, stacklevel=3)
 
 
-def export_c_bagel(source: str | Path | Any, output: str | Path) -> Path:
+def export_c_bagel(source: str | Path | Any, output: str | Path,
+                   allowed_dirs: list[str | Path] | None = None) -> Path:
     """Write the c_bagel version of a graph file, a Graph, or a run folder's best graph.
 
     Parameters
@@ -120,6 +121,8 @@ def export_c_bagel(source: str | Path | Any, output: str | Path) -> Path:
         A graph file, a results folder of ``bolero evolve`` (its ``best.yml``), or a graph.
     output : path
         The YAML file to write.
+    allowed_dirs : list of path, optional
+        Extra folders sub-graph files may be read from (:func:`bagel.load_graph`).
 
     Returns
     -------
@@ -129,7 +132,8 @@ def export_c_bagel(source: str | Path | Any, output: str | Path) -> Path:
 
     from .layout import resolve_graph
 
-    graph = source if hasattr(source, "nodes") else bagel.load_graph(resolve_graph(source))
+    graph = source if hasattr(source, "nodes") else bagel.load_graph(
+        resolve_graph(source), allowed_dirs=list(allowed_dirs or []) or None)
     output = Path(output)
     if output.suffix.lower() not in (".yml", ".yaml"):
         raise ExportError(f"{output}: the output must be a .yml file")
