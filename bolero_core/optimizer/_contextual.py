@@ -59,6 +59,11 @@ class LinearPolicyOptimizer(ContextualOptimizer):
             context_transformation=self.context_features or "affine",
             mean=mean, gamma=self.gamma, random_state=self.rng_)
 
+    @property
+    def it(self) -> int:
+        """Number of evaluations so far (BOLeRo's name of :attr:`it_`)."""
+        return self.it_
+
     @abstractmethod
     def _policy_output(self, context: np.ndarray, explore: bool) -> np.ndarray:
         """Parameters for ``context``, shape (n_params,), sampled when ``explore``."""

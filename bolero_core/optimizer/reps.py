@@ -9,7 +9,7 @@ from scipy.optimize import brentq
 from scipy.special import logsumexp
 
 from ._population import PopulationOptimizer
-from ._weighted import gaussian_samples, weighted_mean_and_covariance
+from ._weighted import gaussian_kl, gaussian_samples, weighted_mean_and_covariance
 from .validation import check_initial_params
 
 __all__ = ["REPSOptimizer", "solve_dual_reps"]
@@ -73,6 +73,13 @@ class REPSOptimizer(PopulationOptimizer):
     ``n_samples_per_update`` samples, with weights that keep the KL divergence
     between successive distributions below ``epsilon``.
 
+    Two things differ from BOLeRo's REPS, both against its premature convergence
+    (docs/optimizers.md has the figures): the covariance is taken about the mean
+    that drew the samples, so it keeps the spread in the direction the mean moves;
+    and the sample-based bound ``epsilon`` is checked on the fitted Gaussians too:
+    an update whose KL divergence from the previous distribution exceeds
+    ``kl_bound`` is shortened (mean and covariance interpolated) to that bound.
+
     Parameters
     ----------
     initial_params : array-like, shape (n_params,), optional (default: zeros)
@@ -86,6 +93,9 @@ class REPSOptimizer(PopulationOptimizer):
         Bound on the KL divergence of successive distributions.
     min_eta : float, optional (default: 1e-8)
         Lower bound of the temperature.
+    kl_bound : float, optional (default: epsilon / 2)
+        Largest KL divergence (nats) of the fitted distribution from the previous
+        one; ``numpy.inf`` leaves the fit as the weights give it.
     train_freq : int, optional (default: 25)
         Evaluations between updates.
     n_samples_per_update : int, optional (default: 100)
@@ -110,12 +120,14 @@ class REPSOptimizer(PopulationOptimizer):
     def __init__(self, initial_params=None, variance: float = 1.0, covariance=None,
                  epsilon: float = 2.0, min_eta: float = 1e-8, train_freq: int = 25,
                  n_samples_per_update: int = 100, bounds=None, maximize: bool = True,
-                 log_to_stdout: bool = False, random_state=None) -> None:
+                 log_to_stdout: bool = False, random_state=None,
+                 kl_bound: float | None = None) -> None:
         self.initial_params = initial_params
         self.variance = variance
         self.covariance = covariance
         self.epsilon = epsilon
         self.min_eta = min_eta
+        self.kl_bound = kl_bound
         self.train_freq = train_freq
         self.n_samples_per_update = n_samples_per_update
         self.bounds = bounds
@@ -130,6 +142,10 @@ class REPSOptimizer(PopulationOptimizer):
             raise ValueError("train_freq must be >= 1 and n_samples_per_update >= 2")
         if not self.epsilon > 0:
             raise ValueError(f"epsilon must be positive, got {self.epsilon}")
+        self.kl_bound_ = 0.5 * float(self.epsilon) if self.kl_bound is None else float(
+            self.kl_bound)
+        if not self.kl_bound_ > 0:
+            raise ValueError(f"kl_bound must be positive, got {self.kl_bound}")
         self.cov_ = self._init_search(n_params)
         self.mean_ = x0.copy()
         self.history_theta_ = deque(maxlen=int(self.n_samples_per_update))
@@ -144,7 +160,30 @@ class REPSOptimizer(PopulationOptimizer):
         self.history_R_.extend(rewards)
         theta = np.asarray(self.history_theta_)
         weights, _ = solve_dual_reps(np.asarray(self.history_R_), self.epsilon, self.min_eta)
-        self.mean_, self.cov_ = weighted_mean_and_covariance(theta, weights)
+        mean, cov = weighted_mean_and_covariance(theta, weights, center=self.mean_)
+        self.mean_, self.cov_ = self._bounded_step(mean, cov)
+
+    def _bounded_step(self, mean: np.ndarray, cov: np.ndarray,
+                      n_bisections: int = 40) -> tuple[np.ndarray, np.ndarray]:
+        """The fit, moved back towards the previous distribution until its KL divergence
+        from it is at most ``kl_bound_`` (bisection on the interpolation factor)."""
+        old_mean, old_cov = self.mean_, self.cov_
+        if not np.isfinite(self.kl_bound_) or np.linalg.matrix_rank(old_cov) < len(old_mean):
+            return mean, cov
+
+        def step(t: float) -> tuple[np.ndarray, np.ndarray]:
+            return old_mean + t * (mean - old_mean), (1.0 - t) * old_cov + t * cov
+
+        if gaussian_kl(*step(1.0), old_mean, old_cov) <= self.kl_bound_:
+            return mean, cov
+        lo, hi = 0.0, 1.0  # the divergence grows with t along this path
+        for _ in range(n_bisections):
+            mid = 0.5 * (lo + hi)
+            if gaussian_kl(*step(mid), old_mean, old_cov) > self.kl_bound_:
+                hi = mid
+            else:
+                lo = mid
+        return step(lo)
 
     def _mean(self) -> np.ndarray:
         return self.mean_

@@ -209,10 +209,13 @@ class LinearGaussianPolicy(UpperLevelPolicy):
                 f"expected contexts of shape ({len(Y)}, {self.n_context_dims}), got {X.shape}"
             )
         w = _check_weights(weights, len(Y))
+        # the covariance first, around the mean of the policy that drew the samples (as
+        # BOLeRo): residuals from the refitted mean are smaller and made C-REPS converge
+        # far from the optimum, the old mean keeps the spread in the direction of progress
+        self.Sigma = _weighted_covariance(Y - X @ self.W.T, w, full=True)
         XtD = X.T * w
         A = XtD @ X + self.gamma * np.eye(self.n_context_dims)
         self.W = (np.linalg.pinv(A) @ XtD @ Y).T
-        self.Sigma = _weighted_covariance(Y - X @ self.W.T, w, full=True)
 
 
 class ContextTransformationPolicy(UpperLevelPolicy):
@@ -311,7 +314,7 @@ class BoundedScalingPolicy(UpperLevelPolicy):
             raise BoleroError(f"expected bounds of shape (n_params, 2), got {self.bounds.shape}")
         if isinstance(scaling, str) and scaling == "auto":
             if self.bounds is None:
-                raise BoleroError("scaling='auto' needs bounds")
+                raise BoleroError("scaling='auto' requires boundaries: pass bounds")
             scaling = Scaling(covariance=0.5 * (self.bounds[:, 1] - self.bounds[:, 0]))
         elif scaling is None or (isinstance(scaling, str) and scaling == "none"):
             scaling = NoScaling()

@@ -69,6 +69,10 @@ def test_linear_gaussian_recovers_linear_map():
     policy = LinearGaussianPolicy(2, 3, random_state=0)
     policy.fit(S, Y, np.ones(500))
     assert_allclose(policy.W, W, atol=0.02)
+    # BOLeRo's order: the covariance is about the map that drew the samples (W = 0 here),
+    # so it holds the whole step; a second fit, about the learned map, gives the noise
+    assert_allclose(policy.Sigma, Y.T @ Y / (500 - 1), rtol=1e-6)
+    policy.fit(S, Y, np.ones(500))
     assert_allclose(np.diag(policy.Sigma), 1e-4, rtol=0.3)
     assert_allclose(policy(S[0], explore=False), W @ S[0], atol=0.01)
 
@@ -106,5 +110,5 @@ def test_bounded_scaling_policy():
     assert_allclose(inner.mean, [1.0, 0.5])  # fitted in the search space: [2 / 2, 0.5 / 1]
     scaling = Scaling(covariance=np.array([[2.0, 0.0], [0.0, 4.0]]))
     assert_allclose(scaling.inv_scale(scaling.scale(np.array([1.0, 1.0]))), [1.0, 1.0])
-    with pytest.raises(BoleroError, match="needs bounds"):
+    with pytest.raises(BoleroError, match="requires boundaries"):
         BoundedScalingPolicy(inner, "auto")
