@@ -5,10 +5,6 @@ from __future__ import annotations
 import importlib.util
 from pathlib import Path
 
-import pytest
-
-from bolero_app.cli import main as bolero
-
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 
 
@@ -31,9 +27,7 @@ def test_contextual_example():
     assert results["C-REPS"] > -1e-6 and results["C-CMA-ES"] > -1e-4
 
 
-def test_config_example_runs(tmp_path):
-    with pytest.raises(SystemExit) as exit_info:
-        bolero(["run", str(EXAMPLES / "optimizers_learning.yml"), "--out", str(tmp_path),
-                "--quiet"])
-    assert exit_info.value.code in (0, None)
+def test_config_example_runs(tmp_path, cli):
+    result = cli("run", EXAMPLES / "optimizers_learning.yml", "--out", tmp_path, "--quiet")
+    assert result.code == 0, result.err
     assert (tmp_path / "feedbacks.csv").read_text().count("\n") == 501

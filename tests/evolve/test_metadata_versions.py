@@ -12,10 +12,8 @@ import re
 import tomllib
 from importlib import metadata as importlib_metadata
 
-import pytest
 from evolve_helpers import ROOT, tiny_run
 
-from bolero_app.cli import main
 from bolero_app.evolution import RunLayout
 from bolero_app.evolution.metadata import package_versions
 
@@ -77,13 +75,12 @@ def test_evolve_results_folder_records_every_package():
     _check(meta["packages"], "bolero evolve metadata.json")
 
 
-def test_run_results_folder_records_every_package(tmp_path):
+def test_run_results_folder_records_every_package(tmp_path, cli):
     config = tmp_path / "learning.yml"
     config.write_text(LEARNING, encoding="utf-8")
     out = tmp_path / "out"
-    with pytest.raises(SystemExit) as info:
-        main(["run", str(config), "--out", str(out), "--quiet"])
-    assert info.value.code in (0, None)
+    result = cli("run", config, "--out", out, "--quiet")
+    assert result.code == 0, result.err
     meta = json.loads((out / "metadata.json").read_text(encoding="utf-8"))
     _check(meta["packages"], "bolero run metadata.json")
     assert meta["status"] == "finished" and meta["seed"] == 0
