@@ -34,15 +34,25 @@ __all__ = [
     "SECTION_INTERFACES",
     "LoadedConfig",
     "load",
+    "loads",
     "from_yaml",
+    "from_yaml_string",
     "from_dict",
     "build_controller",
     "resolved_config",
 ]
 
 
-def load(path: str | Path) -> LoadedConfig:
-    """Read a YAML configuration and the line of every key.
+def load(path: str | Path, conf_path: str | Path | None = None) -> LoadedConfig:
+    """Read a YAML configuration (safe loader) and the line of every key.
+
+    Parameters
+    ----------
+    path : str or Path
+        The configuration file.
+    conf_path : str or Path, optional
+        Folder that ``path`` is relative to (BOLeRo's ``conf_path``); default:
+        the current folder.
 
     Raises
     ------
@@ -50,10 +60,35 @@ def load(path: str | Path) -> LoadedConfig:
         If the file cannot be read, is not valid YAML, is empty or is not a mapping
         (the one loader :mod:`bagel.yamltext`: no tags, no duplicate keys, bounded size).
     """
-    path = Path(path)
-    shown = _shown(path)
+    path = Path(path) if conf_path is None else Path(conf_path) / path
     try:
-        data, lines = load_yaml(read_yaml_file(path, shown=str(path)), shown)
+        text = read_yaml_file(path, shown=str(path))
+    except YamlError as exc:
+        raise ConfigError(str(exc)) from None
+    return loads(text, path)
+
+
+def loads(text: str, source: Path | None = None) -> LoadedConfig:
+    """Read a YAML configuration from a string (safe loader) and the line of every key.
+
+    Parameters
+    ----------
+    text : str
+        The YAML document.
+    source : Path, optional
+        Where it came from: errors name its file name, and components that take a
+        ``config_dir`` get its folder. Default: ``<string>`` in the current folder.
+
+    Raises
+    ------
+    ConfigError
+        If the text is not valid YAML, is empty or is not a mapping.
+    """
+    if source is None:
+        source = Path("<string>")
+    shown = _shown(source)
+    try:
+        data, lines = load_yaml(text, shown)
     except YamlError as exc:
         raise ConfigError(str(exc)) from None
     if data is None:
@@ -62,13 +97,22 @@ def load(path: str | Path) -> LoadedConfig:
     if not isinstance(data, Mapping):
         raise ConfigError(f"{shown}:1: a configuration must be a mapping of sections, "
                           f"got {type(data).__name__}")
-    return LoadedConfig(dict(data), path, lines)
+    return LoadedConfig(dict(data), source, lines)
 
 
-def from_yaml(path: str | Path) -> dict:
-    """Build the objects of a configuration file; see :func:`from_dict`."""
-    loaded = load(path)
-    return build_sections(loaded)
+def from_yaml(path: str | Path, conf_path: str | Path | None = None) -> dict:
+    """Build the objects of a configuration file (``conf_path``: its folder); see
+    :func:`from_dict`."""
+    return build_sections(load(path, conf_path))
+
+
+def from_yaml_string(text: str, conf_path: str | Path | None = None) -> dict:
+    """Build the objects of a configuration given as a YAML string; see :func:`from_dict`.
+
+    ``conf_path`` is the folder that relative paths in it (``config_dir``) refer
+    to; default: the current folder. Errors name ``<string>`` and the line.
+    """
+    return build_sections(loads(text, Path(conf_path or ".") / "<string>"))
 
 
 def build_controller(config: str | Path | Mapping | LoadedConfig, **options: Any) -> Controller:

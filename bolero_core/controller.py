@@ -230,11 +230,11 @@ class Controller:
     # -- set up ---------------------------------------------------------------------
     def _check(self) -> None:
         if not isinstance(self.environment, Environment):
-            raise TypeError("Controller requires a subclass of 'Environment', got "
+            raise TypeError("Controller requires subclass of 'Environment', got "
                             f"{type(self.environment).__name__}")
         if self.behavior_search is not None and not isinstance(self.behavior_search,
                                                                BehaviorSearch):
-            raise TypeError("Controller requires a subclass of 'BehaviorSearch', got "
+            raise TypeError("Controller requires subclass of 'BehaviorSearch', got "
                             f"{type(self.behavior_search).__name__}")
 
     def _init_behavior_search(self) -> None:
@@ -425,11 +425,13 @@ class ContextualController(Controller):
 
     def _check(self) -> None:
         if not isinstance(self.environment, ContextualEnvironment):
-            raise TypeError("ContextualController requires a ContextualEnvironment, got "
+            raise TypeError("ContextualController requires contextual environment (a "
+                            "ContextualEnvironment), got "
                             f"{type(self.environment).__name__}")
         if self.behavior_search is not None and not isinstance(self.behavior_search,
                                                                ContextualBehaviorSearch):
-            raise TypeError("ContextualController requires a ContextualBehaviorSearch, got "
+            raise TypeError("ContextualController requires contextual behavior search (a "
+                            "ContextualBehaviorSearch), got "
                             f"{type(self.behavior_search).__name__}")
 
     def _init_behavior_search(self) -> None:
@@ -462,8 +464,8 @@ class ContextualController(Controller):
         for i, context in enumerate(contexts):
             actual = self.environment.request_context(context)
             if not np.allclose(actual, context):
-                raise ConfigError(f"test context {context} cannot be set, the environment "
-                                  f"uses {actual}")
+                raise ConfigError(f"could not set context: test context {context} cannot be "
+                                  f"set, the environment uses {actual}")
             behavior = template.get_behavior(context)
             current = float(np.sum(self.episode_with(behavior, meta_parameter_keys,
                                                      meta_parameters, record=False)))

@@ -166,7 +166,7 @@ class ContextualObjectiveFunction(_OneStepEpisode, ContextualEnvironment):
         if int(self.n_context_dims) <= 0:
             raise ValueError(f"Number of context dimensions ({self.n_context_dims}) must be > 0")
         if self.name not in CONTEXTUAL_FUNCTIONS:
-            raise ConfigError(f"unknown contextual function {self.name!r}"
+            raise ConfigError(f"Unknown function {self.name!r} (contextual)"
                               f"{did_you_mean(self.name, CONTEXTUAL_FUNCTIONS)}")
         self.rng_ = check_random_state(self.random_state)
         self.objective = CONTEXTUAL_FUNCTIONS[self.name](

@@ -76,7 +76,7 @@ class _OneStepEpisode:
 def make_function(name: str, n_dims: int, random_state=None) -> BBOBFunction:
     """Build the BBOB function called ``name`` (a key of :data:`FUNCTIONS`)."""
     if name not in FUNCTIONS:
-        raise ConfigError(f"unknown objective function {name!r}{did_you_mean(name, FUNCTIONS)}")
+        raise ConfigError(f"Unknown function {name!r}{did_you_mean(name, FUNCTIONS)}")
     return FUNCTIONS[name](random_state, n_dims)
 
 

@@ -48,6 +48,10 @@ class DMPSequence(StateLayout, BlackBoxBehavior):
         ``n_dmps + 1`` subgoals (start and goal included).
     subgoal_velocities : list of array, shape (n_task_dims,)
         Velocities at the subgoals.
+    execution_times : array, shape (n_dmps,)
+        Durations in seconds, after :meth:`init` (the defaults filled in).
+    n_features : array of int, shape (n_dmps,)
+        Weights per task dimension of each DMP, after :meth:`init`.
     dmps_ : list
         The movement primitives.
     """
@@ -77,14 +81,16 @@ class DMPSequence(StateLayout, BlackBoxBehavior):
     def init(self, n_inputs: int, n_outputs: int) -> None:
         if n_inputs != n_outputs or n_inputs % 3 != 0:
             raise BoleroError(
-                f"a DMP sequence needs equal inputs and outputs of 3 * n_task_dims values, "
-                f"got {n_inputs} and {n_outputs}"
+                f"Input and output dimensions must match and be 3 * n_task_dims values "
+                f"(a DMP sequence), got {n_inputs} and {n_outputs}"
             )
         n = self.n_task_dims = n_inputs // 3
         times = np.ones(self.n_dmps) if self.execution_times is None else self.execution_times
         times = check_vector(times, "execution_times", self.n_dmps)
         features = 50 if self.n_features is None else self.n_features
         features = np.broadcast_to(np.asarray(features, dtype=int), (self.n_dmps,)).copy()
+        # the resolved values, as BOLeRo shows them (init again gives the same)
+        self.execution_times, self.n_features = times, features
         self.n_steps_per_dmp_ = np.maximum(1, np.round(times / self.dt).astype(int))
         self.first_step_ = np.concatenate(([0], np.cumsum(self.n_steps_per_dmp_)))
         if self.subgoals is None:
@@ -165,8 +171,42 @@ class DMPSequence(StateLayout, BlackBoxBehavior):
         self.y_, self.yd_, self.ydd_ = np.zeros(n), np.zeros(n), np.zeros(n)
         self.step_index_ = 0
 
+    @property
+    def weights(self) -> list[np.ndarray]:
+        """Weights of each DMP, shape (n_task_dims * n_features[i],) (copies)."""
+        return [d.get_weights().copy() for d in self.dmps_]
+
+    @property
+    def n_weights(self) -> int:
+        """Number of weights of all DMPs together."""
+        return int(sum(d.n_weights for d in self.dmps_))
+
+    def _check_subgoal_index(self, index: int) -> int:
+        if not -len(self.subgoals) <= index < len(self.subgoals):
+            raise BoleroError(f"subgoal index {index} out of range: there are "
+                              f"{len(self.subgoals)} subgoals (start and goal included)")
+        return int(index)
+
+    def get_subgoal(self, index: int) -> np.ndarray:
+        """Subgoal ``index`` (0: start, ``n_dmps``: goal), shape (n_task_dims,)."""
+        return self.subgoals[self._check_subgoal_index(index)].copy()
+
+    def set_subgoal(self, index: int, value) -> None:
+        """Replace subgoal ``index`` (0: start, ``n_dmps``: goal)."""
+        self.subgoals[self._check_subgoal_index(index)] = check_vector(
+            value, "subgoal", self.n_task_dims)
+
+    def get_subgoal_velocity(self, index: int) -> np.ndarray:
+        """Velocity at subgoal ``index``, shape (n_task_dims,)."""
+        return self.subgoal_velocities[self._check_subgoal_index(index)].copy()
+
+    def set_subgoal_velocity(self, index: int, value) -> None:
+        """Replace the velocity at subgoal ``index``."""
+        self.subgoal_velocities[self._check_subgoal_index(index)] = check_vector(
+            value, "subgoal velocity", self.n_task_dims)
+
     def get_n_params(self) -> int:
-        n_params = sum(d.n_weights for d in self.dmps_) + (self.n_dmps - 1) * self.n_task_dims
+        n_params = self.n_weights + (self.n_dmps - 1) * self.n_task_dims
         if self.learn_goal_velocities:
             n_params += (self.n_dmps + 1) * self.n_task_dims
         return int(n_params)

@@ -161,3 +161,24 @@ def test_skopt_best_fitness_is_reported_in_the_callers_sign(monkeypatch, maximiz
     assert_array_equal(opt.get_best_parameters(), [0.5, 0.5])
     # skopt minimises: it is told the cost in both cases
     assert [y for _, y in opt.opt_.told] == pytest.approx([0.0, np.sqrt(0.5), np.sqrt(0.5)])
+
+
+def test_dmp_sequence_shows_its_resolved_sizes_and_subgoals():
+    from bolero_core.representation import DMPSequence
+
+    seq = DMPSequence(3, None, 0.01, None, [[0.0], [0.5], [1.0], [2.0]],
+                      learn_goal_velocities=True)
+    seq.init(3, 3)
+    assert_array_equal(seq.execution_times, [1.0, 1.0, 1.0])
+    assert_array_equal(seq.n_features, [50, 50, 50])
+    assert seq.n_weights == 150 and len(seq.weights) == 3
+    assert seq.get_n_params() == 150 + 2 + 4
+    seq.set_subgoal(2, [0.7])
+    assert_array_equal(seq.get_subgoal(2), [0.7])
+    assert_array_equal(seq.get_params()[151:152], [0.7])  # the tuned subgoal is that one
+    seq.set_subgoal_velocity(-1, [0.3])
+    assert_array_equal(seq.get_subgoal_velocity(3), [0.3])
+    with pytest.raises(ValueError, match="subgoal index 4 out of range"):
+        seq.get_subgoal(4)
+    with pytest.raises(ValueError, match="Input and output dimensions"):
+        DMPSequence(2).init(3, 4)
