@@ -12,7 +12,6 @@ import csv
 import io
 import os
 import tempfile
-import time
 from collections.abc import Callable, Iterable
 from contextlib import AbstractContextManager
 from dataclasses import dataclass
@@ -27,6 +26,7 @@ from bolero_core.config import build_controller, load, resolved_config
 from bolero_core.controller import ContextualController
 from bolero_core.registry import allow_package
 
+from .evolution.layout import unique_run_folder
 from .evolution.metadata import collect_metadata, now_iso, write_json
 
 __all__ = ["LearningResult", "learn_from_config", "default_output_dir", "write_run_results"]
@@ -109,12 +109,7 @@ def learn_from_config(config: str | Path, out_dir: str | Path | None = None, *,
 def default_output_dir(config: Path, root: Path | None = None) -> Path:
     """``runs/<config-stem>-<YYYYmmdd-HHMMSS>`` under ``root`` (the current folder); a
     numeric suffix keeps it unique."""
-    base = (root or Path.cwd()) / "runs" / f"{Path(config).stem}-{time.strftime('%Y%m%d-%H%M%S')}"
-    candidate, n = base, 1
-    while candidate.exists():
-        n += 1
-        candidate = base.with_name(f"{base.name}-{n}")
-    return candidate
+    return unique_run_folder(Path(config).stem, root)
 
 
 def _atomic_write(path: Path, data: bytes) -> None:

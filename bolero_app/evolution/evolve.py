@@ -31,7 +31,7 @@ from pathlib import Path
 from typing import Any
 
 from .evolve_config import EvolveConfig, load_evolve_config
-from .layout import RunError, RunLayout, RunWarning, is_run_folder, read_json
+from .layout import RunError, RunLayout, RunWarning, is_run_folder, read_json, unique_run_folder
 from .metadata import collect_metadata, now_iso, write_json
 from .records import CsvLog
 
@@ -56,12 +56,7 @@ RESUME_MAY_CHANGE = frozenset({
 
 def default_run_folder(root: Path | None = None) -> Path:
     """``runs/evolve-<YYYYmmdd-HHMMSS>`` under ``root`` (the current folder), made unique."""
-    base = (root or Path.cwd()) / "runs" / f"evolve-{time.strftime('%Y%m%d-%H%M%S')}"
-    candidate, n = base, 1
-    while candidate.exists():
-        n += 1
-        candidate = base.with_name(f"{base.name}-{n}")
-    return candidate
+    return unique_run_folder("evolve", root)
 
 
 class StopFlag:

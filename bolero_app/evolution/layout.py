@@ -19,13 +19,14 @@ from __future__ import annotations
 
 import csv
 import json
+import time
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from bolero_core.errors import BoleroError
 
-__all__ = ["RunLayout", "RunError", "RunWarning", "is_run_folder", "resolve_graph", "read_csv",
+__all__ = ["RunLayout", "RunError", "unique_run_folder", "RunWarning", "is_run_folder", "resolve_graph", "read_csv",
            "read_json"]
 
 
@@ -107,6 +108,17 @@ class RunLayout:
     def generation_best(self, generation: int, flat: bool = False) -> Path:
         """Best graph of a generation (0-based), or its c_bagel version."""
         return self.best_dir / f"gen_{generation:04d}{'_flat' if flat else ''}.yml"
+
+
+def unique_run_folder(stem: str, root: Path | None = None) -> Path:
+    """``runs/<stem>-<YYYYmmdd-HHMMSS>`` under ``root`` (the current folder); a numeric suffix
+    (``-2``, ``-3``, ...) keeps it new. Nothing is created."""
+    base = (root or Path.cwd()) / "runs" / f"{stem}-{time.strftime('%Y%m%d-%H%M%S')}"
+    candidate, n = base, 1
+    while candidate.exists():
+        n += 1
+        candidate = base.with_name(f"{base.name}-{n}")
+    return candidate
 
 
 def is_run_folder(path: str | Path) -> bool:
