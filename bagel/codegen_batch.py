@@ -30,6 +30,24 @@ _UFUNCS = {
     "_copy": np.copyto, "_median": median_columns, "_where": np.where, "_fmod": np.fmod,
     "_pow": np.float_power,  # the C library's pow (numpy's power has its own SIMD code)
 }
+
+
+def _stack(table: list, indices: list[int], batch: int) -> np.ndarray:
+    """Parameters ``indices`` of ``table`` as rows: shape (n, 1) when each is one number for
+    all instances, else (n, batch)."""
+    values = [table[i] for i in indices]
+    if not any(isinstance(v, np.ndarray) and v.ndim for v in values):
+        return np.array(values, dtype=float)[:, None]
+    out = np.empty((len(values), batch))
+    for r, v in enumerate(values):
+        out[r] = v
+    return out
+
+
+# helpers of the grouped code (bagel.codegen_grouped): rows of the value array
+_ROWS = {"_empty": np.empty, "_stack": _stack, "_take": np.take, "_bool": np.bool_,
+         "_index": lambda rows: np.array(rows, dtype=np.intp),
+         "_rows": lambda arrays: np.array(arrays, dtype=float)}
 # the C library's results, as the single-instance back-end and c_bagel (bagel.libm)
 _LIBM = {"_exp": "EXP", "_sin": "SIN", "_cos": "COS", "_tan": "TAN", "_asin": "ASIN",
          "_acos": "ACOS", "_tanh": "TANH", "_atan2": "ATAN2"}
@@ -280,12 +298,16 @@ class BatchCode:
         The factory ``_make(T, V, U, M, E, K, X)``.
     """
 
+    generate = staticmethod(generate_batch_source)
+    filename = "<bagel compiled batch graph>"
+
     def __init__(self, plan: Plan) -> None:
-        self.source, self.extern_ops = generate_batch_source(plan)
+        self.source, self.extern_ops = self.generate(plan)
         namespace = dict(_UFUNCS)
+        namespace.update(_ROWS)
         namespace.update({k: batch_function(name) for k, name in _LIBM.items()})
         namespace["__builtins__"] = {}
-        exec(compile(self.source, "<bagel compiled batch graph>", "exec"), namespace)  # noqa: S102
+        exec(compile(self.source, self.filename, "exec"), namespace)  # noqa: S102
         self.make = namespace["_make"]
 
 

@@ -21,7 +21,12 @@ from .model import Graph
 from .plan import Plan, build_plan
 from .structure import structure_key
 
-__all__ = ["Compiled", "compiled_for", "clear_cache", "CACHE_SIZE"]
+__all__ = ["Compiled", "compiled_for", "clear_cache", "CACHE_SIZE", "BATCH_CODE"]
+
+#: Generator of the batched step: ``"grouped"`` (one numpy call per group of like nodes,
+#: :mod:`bagel.codegen_grouped`) or ``"per-node"`` (:mod:`bagel.codegen_batch`, the baseline
+#: of ``benchmarks/bench_graph.py``). Both give the same numbers bit for bit.
+BATCH_CODE = "grouped"
 
 #: Structures kept per process (a few MB each for a graph of a few hundred nodes).
 CACHE_SIZE = 32
@@ -71,10 +76,16 @@ class Compiled:
         return self._get("scalar", ScalarCode)
 
     def batch(self):
-        """The :class:`bagel.codegen_batch.BatchCode`."""
-        from .codegen_batch import BatchCode
+        """The batched step's code: :class:`bagel.codegen_grouped.GroupedCode` (per-node
+        :class:`bagel.codegen_batch.BatchCode` for graphs with extern nodes, or when
+        :data:`BATCH_CODE` says ``"per-node"``)."""
+        if BATCH_CODE == "per-node":
+            from .codegen_batch import BatchCode
 
-        return self._get("batch", BatchCode)
+            return self._get("batch per-node", BatchCode)
+        from .codegen_grouped import grouped_or_per_node
+
+        return self._get("batch", grouped_or_per_node)
 
     def sequence(self):
         """The :class:`bagel.codegen_sequence.SequenceProgram` (graphs without externs)."""
