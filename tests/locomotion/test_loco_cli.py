@@ -61,7 +61,7 @@ def test_bad_config_is_one_line_and_exit_2(cli, tmp_path):
     bad.write_text("MaxTime: 1500\nMaxTimee: 3\n")
     code, out, err = cli("eval", "easy4_cpg.yml", "--config", str(bad))
     assert code == 2
-    assert "line 2" in err and "MaxTimee" in err and "Traceback" not in err
+    assert "env.yml:2:" in err and "MaxTimee" in err and "Traceback" not in err
     code, _, err = cli("eval", "no_such_graph.yml")
     assert code == 2 and "not found" in err
 
