@@ -20,7 +20,7 @@ DEFAULT = ROOT / "graphs" / "easy4_cpg.yml"
 SMALL = """
 nodes:
 - {id: 1, type: INPUT, name: x}
-- {id: 2, type: PIPE, name: gain, inputs: [{name: in1, type: SUM, bias: 0.5}]}
+- {id: 2, type: PIPE, name: gain, inputs: [{name: in1, type: SUM, bias: 0.5, default: 0.0}]}
 - {id: 3, type: PIPE, name: acc}
 - {id: 4, type: OUTPUT, name: y}
 - {id: 5, type: OUTPUT, name: z}
