@@ -6,11 +6,14 @@ evaluation ends the same way whichever back-end ran it (DESIGN.md section 10).
 
 from __future__ import annotations
 
+import logging
 import math
 import os
+import signal
 import traceback
 from collections import deque
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -27,8 +30,12 @@ __all__ = [
     "evaluate_chunk",
     "failure_fitness_of",
     "has_batch_method",
+    "terminal_signals_blocked",
     "worker_threads",
 ]
+
+# One logger for every back-end: a command line shows its warnings as one line each.
+logger = logging.getLogger("bolero_core.parallel")
 
 #: Fitness of an evaluation that did not complete (timed out, killed its worker,
 #: raised), when the task has no ``failure_fitness`` attribute. Worse than any
@@ -59,6 +66,31 @@ def worker_threads() -> int:
     """
     value = os.environ.get(THREADS_VARIABLE, "")
     return int(value) if value.isdigit() and int(value) > 0 else available_cores()
+
+
+@contextmanager
+def terminal_signals_blocked() -> Iterator[None]:
+    """Block Ctrl-C (SIGINT) in this thread while worker processes or their threads start.
+
+    A terminal sends Ctrl-C to every process of its foreground group, workers
+    included. A signal mask is inherited by threads and child processes and
+    survives ``exec``, so a worker started inside never sees Ctrl-C, not even
+    while it imports (the main process handles it and stops the workers itself).
+    A Ctrl-C that arrives meanwhile is delivered when the block ends.
+    """
+    if not hasattr(signal, "pthread_sigmask"):  # Windows: no signal masks
+        yield
+        return
+    # Starting multiprocessing's resource tracker unblocks SIGINT in the calling thread
+    # (CPython does so after it spawned the tracker): start it first, once.
+    from multiprocessing import resource_tracker
+
+    resource_tracker.ensure_running()
+    old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, old)
 
 
 def failure_fitness_of(task: Task, failure_fitness: float | None = None) -> float:
@@ -259,25 +291,37 @@ class Ledger:
         """A job ran past its deadline and was stopped."""
         self.stats.timeouts += 1
         if self._split(job):
+            logger.warning("%d evaluations ran past their %g s; their worker was stopped and "
+                           "they run again one by one", len(job), self.deadline(job))
             return
         (i,) = job
         self._timeouts[i] += 1
         if self._timeouts[i] > self.retries:
             self._fail(i, f"timed out after {self.timeout:g} s ({self._timeouts[i]} attempts)")
+            logger.warning("an evaluation timed out %d times (%g s each); it is recorded as "
+                           "failed", self._timeouts[i], self.timeout)
         else:
             self.pending.appendleft(job)
+            logger.warning("an evaluation ran past its %g s timeout; its worker was stopped and "
+                           "it runs again on a new one", self.timeout)
 
     def lost(self, job: tuple[int, ...], reason: str, final: bool = False) -> None:
         """The worker running a job died; ``final`` when the engine retried already."""
         self.stats.worker_losses += 1
         if self._split(job):
+            logger.warning("a worker process died (%s) while it ran %d evaluations; they run "
+                           "again one by one, no results are lost", reason, len(job))
             return
         (i,) = job
         self._losses[i] += 1
         if final or self._losses[i] >= self.max_losses:
             self._fail(i, f"its worker process died ({reason})")
+            logger.warning("an evaluation is recorded as failed: its worker process died %d "
+                           "times (%s)", self._losses[i], reason)
         else:
             self.pending.appendleft(job)
+            logger.warning("a worker process died (%s); its evaluation runs again on another "
+                           "worker, no results are lost", reason)
 
     def _split(self, job: tuple[int, ...]) -> bool:
         if len(job) == 1:

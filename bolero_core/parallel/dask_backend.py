@@ -10,8 +10,13 @@ Dask re-runs the tasks of a lost worker by itself (up to
 ``distributed.scheduler.allowed-failures`` times); an evaluation Dask gives up
 on gets one more such round under a new key (it may have been a bystander),
 then is recorded as failed. An evaluation past its timeout is cancelled, the
-worker running it is killed (its nanny starts a new one) and the evaluation
-retried, then recorded as failed.
+worker running it is killed by its nanny (which starts a new one) and the
+evaluation retried, then recorded as failed. A worker that does not answer at
+all (stopped with SIGSTOP, or stuck in C code that holds the GIL) sends the
+scheduler no heartbeats: the scheduler says what it runs and holds, and no
+question to a worker (what it runs, a result it holds) is waited for longer than
+``reply_timeout``. Such a worker is killed by its nanny; its overdue evaluations
+count as timed out and the results it held are computed again elsewhere.
 """
 
 from __future__ import annotations
@@ -20,6 +25,8 @@ import logging
 import os
 import pickle
 import queue
+import signal
+import threading
 import time
 import uuid
 from collections.abc import Sequence
@@ -37,6 +44,7 @@ from .common import (
     evaluate_chunk,
     failure_fitness_of,
     has_batch_method,
+    terminal_signals_blocked,
 )
 from .dask_address import parse_dask_address
 from .errors import ParallelError
@@ -97,9 +105,66 @@ def _running_for() -> dict[str, float]:
     return {key: now - start for key, start in list(_RUNNING.items())}
 
 
-async def _exit_worker() -> None:
-    # A coroutine, so that ``Client.run(..., wait=False)`` accepts it; it never returns.
-    os._exit(1)
+def _kill_worker_process(dask_worker: Any) -> int | None:
+    """Kill the worker process of this nanny (run by ``Client.run(..., nanny=True)``).
+
+    SIGKILL, because a stopped (SIGSTOP) process acts on no other signal; the
+    nanny then starts a new worker process.
+    """
+    pid = dask_worker.pid
+    if pid is not None:
+        os.kill(pid, signal.SIGKILL)
+    return pid
+
+
+def _workers_of(dask_scheduler: Any, keys: list[str]) -> dict[str, dict[str, Any]]:
+    """Per worker: which of ``keys`` it runs or holds the result of, whether it is silent.
+
+    Run on the scheduler (``Client.run_on_scheduler``), which answers even when a
+    worker does not. Silent: no heartbeat for ten heartbeat intervals (the scheduler
+    asks for one every 0.5 s on a small cluster), which a stopped (SIGSTOP) or
+    GIL-bound worker cannot send.
+    """
+    from distributed.scheduler import heartbeat_interval
+
+    limit = 10 * heartbeat_interval(len(dask_scheduler.workers))
+    now = time.time()
+    out: dict[str, dict[str, Any]] = {}
+
+    def entry(ws: Any) -> dict[str, Any]:
+        return out.setdefault(ws.address, {"running": [], "holding": [], "nanny": bool(ws.nanny),
+                                           "silent": now - ws.last_seen > limit})
+
+    for key in keys:
+        ts = dask_scheduler.tasks.get(key)
+        if ts is None:
+            continue
+        if ts.processing_on is not None:
+            entry(ts.processing_on)["running"].append(key)
+        for ws in ts.who_has or ():
+            entry(ws)["holding"].append(key)
+    return out
+
+
+def _bounded(call: Any, seconds: float) -> tuple[str, Any]:
+    """``call()`` on a helper thread, waited for at most ``seconds``.
+
+    Returns ``("ok", value)``, ``("error", exception)`` or ``("timeout", None)``. A
+    question to a worker that does not answer would otherwise block forever; the
+    helper thread ends when the connection to that worker breaks (once it is killed).
+    """
+    box: list[tuple[str, Any]] = []
+
+    def target() -> None:
+        try:
+            box.append(("ok", call()))
+        except Exception as exc:  # noqa: BLE001 - handed to the caller
+            box.append(("error", exc))
+
+    thread = threading.Thread(target=target, daemon=True, name="bolero-dask-question")
+    thread.start()
+    thread.join(seconds)
+    return box[0] if box else ("timeout", None)
 
 
 class DaskEvaluator(Evaluator):
@@ -133,6 +198,9 @@ class DaskEvaluator(Evaluator):
         queued on the scheduler, so a wider window does not unbalance workers).
     poll_interval : float
         Seconds between checks for overdue evaluations (only with a timeout).
+    reply_timeout : float
+        Seconds a worker may take to say what it runs or to hand over a result,
+        before the scheduler is asked whether it is silent (then it is killed).
     connect_timeout : float
         Seconds to wait for a remote scheduler.
 
@@ -152,6 +220,7 @@ class DaskEvaluator(Evaluator):
         chunk_size: int | None = None,
         max_in_flight: int | None = None,
         poll_interval: float = 0.5,
+        reply_timeout: float = 3.0,
         connect_timeout: float = 10.0,
     ) -> None:
         super().__init__(task)
@@ -164,7 +233,7 @@ class DaskEvaluator(Evaluator):
                 raise ParallelError(f"{name} must be at least 1, got {value}")
         self.timeout, self.retries = timeout, int(retries)
         self.chunk_size, self.max_in_flight = chunk_size, max_in_flight
-        self.poll_interval = float(poll_interval)
+        self.poll_interval, self.reply_timeout = float(poll_interval), float(reply_timeout)
         self.failure_fitness = failure_fitness_of(task, failure_fitness)
         self.stats = EvaluatorStats()
         self._cluster: Any = None
@@ -173,7 +242,10 @@ class DaskEvaluator(Evaluator):
         self._serial = 0
         self._token = uuid.uuid4().hex[:12]
         self._plugin = f"bolero-task-{self._token}"
+        self._killed: set[str] = set()  # workers this evaluator killed (timeouts)
         self.client = self._connect(address, connect_timeout)
+        if self._owns_client:  # a client of the user's keeps its own event handlers
+            self.client.subscribe_topic("all", self._on_cluster_event)
         try:
             self.client.register_plugin(_TaskPlugin(task), name=self._plugin)
         except Exception as exc:
@@ -188,18 +260,33 @@ class DaskEvaluator(Evaluator):
             return Client(address)
         kind, n = parse_dask_address(address)
         if kind == "local":
-            with dask.config.set(LOCAL_CLUSTER_CONFIG):
+            # The cluster's event-loop thread starts (and restarts) the worker processes:
+            # started with Ctrl-C blocked, neither sees the terminal's Ctrl-C.
+            with dask.config.set(LOCAL_CLUSTER_CONFIG), terminal_signals_blocked():
                 self._cluster = LocalCluster(
                     n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
                     dashboard_address=None, silence_logs=logging.ERROR,
                 )
-            return Client(self._cluster)
+                return Client(self._cluster)
         try:
             return Client(address, timeout=connect_timeout)
         except (OSError, TimeoutError) as exc:
             raise ParallelError(
                 f"cannot reach the Dask scheduler at {address} within {connect_timeout:g} s: {exc}"
             ) from exc
+
+    def _on_cluster_event(self, event: tuple[float, Any]) -> None:
+        """Say when a worker that ran our evaluations is lost (called on the client's loop)."""
+        msg = event[1]
+        if self._closed or not isinstance(msg, dict) or msg.get("action") != "remove-worker" \
+                or msg.get("expected") or msg.get("worker") in self._killed:
+            return
+        prefix = f"bolero-eval-{self._token}-"
+        ours = [k for k in msg.get("processing-tasks", ()) if str(k).startswith(prefix)]
+        if ours:
+            logger.warning("Dask worker %s was lost while it ran %d of our evaluation chunks; "
+                           "Dask runs them again on other workers, no results are lost",
+                           msg.get("worker"), len(ours))
 
     def worker_pids(self) -> dict[str, int]:
         """Process id of each worker that answers, by worker address."""
@@ -246,7 +333,8 @@ class DaskEvaluator(Evaluator):
                         ready.append(done.get_nowait())
                 except queue.Empty:
                     pass
-                self._collect([in_flight.pop(f.key) for f in ready if f.key in in_flight], ledger)
+                self._collect([in_flight.pop(f.key) for f in ready if f.key in in_flight], ledger,
+                              in_flight, done)
                 if self.timeout is not None and time.monotonic() - last_check > self.poll_interval:
                     last_check = time.monotonic()
                     self._stop_overdue(in_flight, ledger)
@@ -273,20 +361,47 @@ class DaskEvaluator(Evaluator):
             in_flight[key] = (future, job, now)
             future.add_done_callback(done.put)
 
-    def _collect(self, entries: list[tuple[Any, tuple[int, ...], float]], ledger: Ledger) -> None:
-        """Read finished chunks with one gather; handle the failed ones one by one."""
+    def _collect(self, entries: list[tuple[Any, tuple[int, ...], float]], ledger: Ledger,
+                 in_flight: dict, done: queue.Queue) -> None:
+        """Read finished chunks with one gather; handle the failed ones one by one.
+
+        The gather waits at most ``reply_timeout``: results held by a worker that stopped
+        answering are recomputed under new keys (and that worker killed); others are read
+        again in the next round.
+        """
         finished = [e for e in entries if e[0].status == "finished"]
         rest = [e for e in entries if e[0].status != "finished"]
         if finished:
-            try:
-                values = self.client.gather([future for future, _, _ in finished])
-            except Exception:  # e.g. a result lost with its worker before it was read
-                rest += finished
-            else:
+            state, values = _bounded(lambda: self.client.gather([f for f, _, _ in finished]),
+                                     self.reply_timeout)
+            if state == "ok":
                 for (_, job, _), results in zip(finished, values, strict=True):
                     ledger.complete(job, results)
+            elif state == "error":  # e.g. a result lost with its worker before it was read
+                for future, job, _ in finished:
+                    future.cancel()
+                    ledger.lost(job, f"its result could not be read: {type(values).__name__}")
+            else:
+                self._gather_stalled(finished, ledger, in_flight, done)
         for entry in rest:
             self._read_one(entry, ledger)
+
+    def _gather_stalled(self, finished: list, ledger: Ledger, in_flight: dict,
+                        done: queue.Queue) -> None:
+        keys = [future.key for future, _, _ in finished]
+        workers = self.client.run_on_scheduler(_workers_of, keys=keys)
+        silent = {a for a, w in workers.items() if w["silent"]}
+        readable = {k for a, w in workers.items() if a not in silent for k in w["holding"]}
+        for entry in finished:
+            future, job, _ = entry
+            if future.key in readable:  # slow, not stuck: read it in the next round
+                in_flight[future.key] = entry
+                done.put(future)
+            else:
+                future.cancel()
+                ledger.lost(job, "its result was on a worker that stopped answering")
+        for address in silent:
+            self._kill(address, workers[address]["nanny"])
 
     def _read_one(self, entry: tuple[Any, tuple[int, ...], float], ledger: Ledger) -> None:
         future, job, _ = entry
@@ -296,11 +411,8 @@ class DaskEvaluator(Evaluator):
             # Dask re-ran it after each death already. It may still be innocent (it ran
             # beside, or was queued on, a worker another task killed): one more round
             # under a new key, then it counts as a candidate that kills its workers.
-            logger.warning("evaluations %s were on Dask workers that died repeatedly", list(job))
             ledger.lost(job, "Dask gave up after repeated worker deaths")
         except Exception as error:  # infrastructure only: the task's own errors are results
-            logger.warning("evaluations %s were lost (%s: %s); running them again",
-                           list(job), type(error).__name__, error)
             ledger.lost(job, f"{type(error).__name__}: {error}")
         else:
             ledger.complete(job, results)
@@ -308,33 +420,45 @@ class DaskEvaluator(Evaluator):
     def _stop_overdue(self, in_flight: dict, ledger: Ledger) -> None:
         """Cancel evaluations running past their deadline and kill their workers."""
         now = time.monotonic()
-        suspects = {key for key, (_, job, t0) in in_flight.items()
-                    if now - t0 > ledger.deadline(job)}
+        suspects = [key for key, (_, job, t0) in in_flight.items()
+                    if now - t0 > ledger.deadline(job)]
         if not suspects:
             return
-        running = self.client.run(_running_for, on_error="return")
-        info = self.client.scheduler_info(n_workers=-1)["workers"]
-        to_kill = []
-        for address, keys in running.items():
-            if not isinstance(keys, dict):
+        # Where each runs (one merely queued is not running: its time does not count).
+        workers = self.client.run_on_scheduler(_workers_of, keys=suspects)
+        for address, worker in workers.items():
+            keys = worker["running"]
+            if not keys:
                 continue
-            for key, seconds in keys.items():
-                # A key may show on two workers (an old attempt still running on a worker
-                # Dask gave up on): handle it once.
-                if key in suspects and key in in_flight \
-                        and seconds > ledger.deadline(in_flight[key][1]):
-                    future, job, _ = in_flight.pop(key)
-                    future.cancel()
-                    logger.warning("evaluations %s ran past %g s on %s; stopping them",
-                                   list(job), ledger.deadline(job), address)
-                    ledger.timed_out(job)
-                    to_kill.append(address)
-        for address in set(to_kill):
-            if info.get(address, {}).get("nanny"):
-                self.client.run(_exit_worker, workers=[address], wait=False)
+            if worker["silent"]:  # stopped or stuck: everything it runs is overdue
+                overdue = keys
             else:
-                logger.warning("worker %s has no nanny: its hung evaluation keeps a thread busy",
-                               address)
+                state, running = _bounded(lambda a=address: self.client.run(
+                    _running_for, workers=[a], on_error="return").get(a), self.reply_timeout)
+                if state != "ok" or not isinstance(running, dict):
+                    continue  # it fell silent just now: the scheduler will say so next time
+                # Measured on the worker, so that a chunk queued behind another is not blamed.
+                overdue = [k for k in keys if k in running
+                           and running[k] > ledger.deadline(in_flight[k][1])]
+            # A key may show on two workers (an old attempt still running on a worker
+            # Dask gave up on): handle it once.
+            overdue = [k for k in overdue if k in in_flight]
+            for key in overdue:
+                future, job, _ = in_flight.pop(key)
+                future.cancel()
+                ledger.timed_out(job)
+            if overdue:
+                self._kill(address, worker["nanny"])
+
+    def _kill(self, address: str, has_nanny: bool) -> None:
+        """Kill a worker process through its nanny, which starts a new one."""
+        if has_nanny:
+            self._killed.add(address)
+            self.client.run(_kill_worker_process, workers=[address], nanny=True,
+                            on_error="return")
+        else:
+            logger.warning("Dask worker %s has no nanny: its hung evaluation keeps a thread "
+                           "busy", address)
 
     def close(self) -> None:
         """Drop the task from the workers; close the client and cluster this evaluator made."""
@@ -348,6 +472,10 @@ class DaskEvaluator(Evaluator):
             except Exception:  # the cluster may be gone already
                 logger.debug("could not unregister %s", self._plugin, exc_info=True)
             if self._owns_client:
+                try:  # first, so that the scheduler sends no events to a closing client
+                    client.unsubscribe_topic("all")
+                except Exception:  # the scheduler may be gone already
+                    logger.debug("could not unsubscribe", exc_info=True)
                 client.close()
         if self._cluster is not None:
             self._cluster.close()

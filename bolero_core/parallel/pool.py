@@ -33,6 +33,7 @@ from .common import (
     evaluate_chunk,
     failure_fitness_of,
     has_batch_method,
+    terminal_signals_blocked,
 )
 from .errors import ParallelError
 
@@ -66,7 +67,8 @@ def default_start_method() -> str:
 
 def _worker_main(conn: Connection, task_bytes: bytes, failure_fitness: float) -> None:
     """Body of a worker process: load the task once, then evaluate chunks until told to stop."""
-    # Ctrl-C is the parent's to handle; it then stops the workers.
+    # Ctrl-C is the parent's to handle; it then stops the workers. (Started with Ctrl-C
+    # blocked; ignoring it also discards one that is pending.)
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     os.environ[THREADS_VARIABLE] = "1"
     try:
@@ -83,7 +85,10 @@ def _worker_main(conn: Connection, task_bytes: bytes, failure_fitness: float) ->
         if message is None:
             return
         job_id, candidates, seeds = message
-        conn.send(("done", job_id, evaluate_chunk(task, candidates, seeds, failure_fitness)))
+        try:
+            conn.send(("done", job_id, evaluate_chunk(task, candidates, seeds, failure_fitness)))
+        except OSError:  # the parent is gone (killed): nobody waits for the result
+            return
 
 
 class _Worker:
@@ -213,7 +218,8 @@ class ProcessPoolEvaluator(Evaluator):
     def _fill(self) -> None:
         if len(self._workers) >= self.n_workers:
             return
-        with _worker_environment():
+        # Ctrl-C blocked: a worker (and a forkserver started now) never sees the terminal's.
+        with _worker_environment(), terminal_signals_blocked():
             while len(self._workers) < self.n_workers:
                 self._workers.append(_Worker(self._ctx, self._task_bytes, self.failure_fitness))
                 self.stats.worker_starts += 1
