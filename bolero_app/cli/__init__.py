@@ -8,11 +8,13 @@ with ``--verbose``.
 
 from __future__ import annotations
 
+import signal
 import sys
 
 from rich.markup import escape
 
 from .app import app, console, is_user_error
+from .stderr_lines import one_line_stderr
 
 __all__ = ["main", "app"]
 
@@ -23,12 +25,13 @@ def main(argv: list[str] | None = None) -> None:
     verbose = "--verbose" in args or "-v" in args
     try:
         # standalone mode: typer handles usage errors and --help itself (exit 0 or 2)
-        app(args=args, prog_name="bolero")
+        with one_line_stderr(console, verbose):
+            app(args=args, prog_name="bolero")
     except SystemExit:
         raise
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as exc:  # a second Ctrl-C or SIGTERM (Aborted) carries its signal
         console.print("[yellow]interrupted[/yellow]")
-        sys.exit(130)
+        sys.exit(128 + getattr(exc, "signum", signal.SIGINT))
     except Exception as exc:  # the one place that turns errors into exit codes
         if verbose:
             console.print_exception()

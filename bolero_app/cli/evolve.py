@@ -64,8 +64,8 @@ def evolve_cmd(
 ) -> None:
     """Evolve a walking controller (SABRE on the EASY4 CPG) and write a results folder.
 
-    Ctrl-C stops after the current generation's checkpoint (a second Ctrl-C aborts);
-    --resume DIR continues exactly where the run stopped.
+    Ctrl-C or SIGTERM stops after the current generation's checkpoint (exit 130 or 143; a
+    second one aborts); --resume DIR continues exactly where the run stopped.
     """
     from ..evolution.evolve import EvolutionRun, StopFlag, default_run_folder, sigint_stops
     from ..evolution.evolve_config import load_evolve_config
@@ -95,8 +95,8 @@ def evolve_cmd(
 
     def on_ctrl_c() -> None:
         if display is not None:
-            display.set_note("[yellow]Ctrl-C: stopping after this generation's checkpoint "
-                             "(Ctrl-C again aborts)[/yellow]")
+            display.set_note(f"[yellow]{flag.reason}: stopping after this generation's "
+                             "checkpoint (a second Ctrl-C or SIGTERM aborts)[/yellow]")
 
     with sigint_stops(flag, on_ctrl_c):
         if display is None:
@@ -110,6 +110,8 @@ def evolve_cmd(
             console.print(f"continue with: bolero evolve --resume {run.layout.root}",
                           highlight=False, soft_wrap=True)
     typer.echo(str(run.layout.root))
+    if flag.exit_status:  # stopped by a signal: 130 (Ctrl-C) or 143 (SIGTERM), as a shell expects
+        raise typer.Exit(flag.exit_status)
 
 
 def report_cmd(

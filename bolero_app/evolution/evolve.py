@@ -4,7 +4,7 @@
 hooks of its own (:mod:`.run_hooks`): after every generation they write the logs, the
 best graphs and a checkpoint and report progress; before every generation they stop
 the run cleanly on the wall-time limit (before a generation that would not fit) or
-when a :class:`StopFlag` is set (Ctrl-C; see :func:`sigint_stops`), after SABRE's
+when a :class:`StopFlag` is set (Ctrl-C, SIGTERM; see :mod:`.signals`), after SABRE's
 own criteria (evaluations, generations, target fitness, stagnation). The folder
 layout is described in :mod:`bolero_app.evolution.layout`.
 
@@ -20,12 +20,9 @@ from __future__ import annotations
 
 import json
 import math
-import signal
-import threading
 import time
 import warnings
-from collections.abc import Callable, Iterator
-from contextlib import contextmanager
+from collections.abc import Callable
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
@@ -34,6 +31,7 @@ from .evolve_config import EvolveConfig, load_evolve_config
 from .layout import RunError, RunLayout, RunWarning, is_run_folder, read_json, unique_run_folder
 from .metadata import collect_metadata, now_iso, write_json
 from .records import CsvLog
+from .signals import StopFlag, sigint_stops  # re-exported: they used to live here
 
 __all__ = ["EvolutionRun", "StopFlag", "sigint_stops", "default_run_folder",
            "FITNESS_LOG_COLUMNS", "LOGBOOK_COLUMNS", "SPECIES_COLUMNS", "RESUME_MAY_CHANGE"]
@@ -57,50 +55,6 @@ RESUME_MAY_CHANGE = frozenset({
 def default_run_folder(root: Path | None = None) -> Path:
     """``runs/evolve-<YYYYmmdd-HHMMSS>`` under ``root`` (the current folder), made unique."""
     return unique_run_folder("evolve", root)
-
-
-class StopFlag:
-    """Asks a run to stop after the current generation (thread- and signal-safe)."""
-
-    def __init__(self) -> None:
-        self._event = threading.Event()
-        self.reason = ""
-
-    def set(self, reason: str = "stop requested") -> None:
-        """Request the stop."""
-        self.reason = reason
-        self._event.set()
-
-    def __bool__(self) -> bool:
-        return self._event.is_set()
-
-
-@contextmanager
-def sigint_stops(flag: StopFlag, notify: Callable[[], None] | None = None) -> Iterator[StopFlag]:
-    """Within the block, the first Ctrl-C sets ``flag``; the second raises KeyboardInterrupt.
-
-    Parameters
-    ----------
-    flag : StopFlag
-    notify : callable, optional
-        Called (in the signal handler) on the first Ctrl-C, e.g. to print a message.
-    """
-    if threading.current_thread() is not threading.main_thread():
-        yield flag  # signals are delivered to the main thread only
-        return
-
-    def handler(signum, frame):
-        if flag:
-            raise KeyboardInterrupt
-        flag.set("interrupted (Ctrl-C)")
-        if notify is not None:
-            notify()
-
-    previous = signal.signal(signal.SIGINT, handler)
-    try:
-        yield flag
-    finally:
-        signal.signal(signal.SIGINT, previous)
 
 
 class EvolutionRun:

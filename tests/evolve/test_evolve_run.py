@@ -128,14 +128,20 @@ def test_stop_flag_ends_the_run_after_a_checkpoint(tmp_path):
 
 
 def test_first_ctrl_c_sets_the_flag_and_the_second_aborts():
-    flag = StopFlag()
-    notes = []
-    with sigint_stops(flag, lambda: notes.append("stop")):
-        os.kill(os.getpid(), signal.SIGINT)
-        assert flag and notes == ["stop"]
-        with pytest.raises(KeyboardInterrupt):
+    # Python's own handler first: under nohup or as a background job the test process
+    # starts with Ctrl-C ignored, which sigint_stops keeps (tests/evolve/test_evolve_signals.py).
+    before = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        flag = StopFlag()
+        notes = []
+        with sigint_stops(flag, lambda: notes.append("stop")):
             os.kill(os.getpid(), signal.SIGINT)
-    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+            assert flag and notes == ["stop"] and flag.exit_status == 130
+            with pytest.raises(KeyboardInterrupt):
+                os.kill(os.getpid(), signal.SIGINT)
+        assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+    finally:
+        signal.signal(signal.SIGINT, before)
 
 
 def test_time_limit_stops_before_a_generation_that_does_not_fit(tmp_path):
