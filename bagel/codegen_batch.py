@@ -33,11 +33,10 @@ _UFUNCS = {
 
 
 def _stack(table: list, indices: list[int], batch: int) -> np.ndarray:
-    """Parameters ``indices`` of ``table`` as rows: shape (n, 1) when each is one number for
-    all instances, else (n, batch)."""
+    """Parameters ``indices`` of ``table`` (numbers or arrays of shape (batch,)) as rows of
+    shape (n, batch): whole rows, since numpy's loops are up to twice as fast on operands of one
+    shape as on a broadcast column."""
     values = [table[i] for i in indices]
-    if not any(isinstance(v, np.ndarray) and v.ndim for v in values):
-        return np.array(values, dtype=float)[:, None]
     out = np.empty((len(values), batch))
     for r, v in enumerate(values):
         out[r] = v
