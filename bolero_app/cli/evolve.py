@@ -56,6 +56,10 @@ def evolve_cmd(
     time_limit: float = typer.Option(None, "--time-limit", "-t", min=0.0,
                                      help="Wall-time limit of this session in minutes, 0 for "
                                           "none (overrides the config)."),
+    timeout: float = typer.Option(None, "--timeout", min=0.0,
+                                  help="Seconds one evaluation may run on a worker before it "
+                                       "is stopped and run again, 0 for none (overrides the "
+                                       "config).", show_default="the config's, 300"),
     seed: int = typer.Option(None, "--seed", "-s", min=0, help="Run seed (overrides the config)."),
     out: Path = typer.Option(None, "--out", "-o", help="Results folder.",
                              show_default="runs/evolve-<timestamp>"),
@@ -75,12 +79,12 @@ def evolve_cmd(
     if resume is not None:
         run = EvolutionRun.resume(resume, max_evaluations=max_evaluations,
                                   max_generations=max_generations, time_limit=time_limit,
-                                  workers=workers, dask=dask)
+                                  workers=workers, dask=dask, timeout=timeout)
         title = f"bolero evolve: resuming {resume} at generation {run.sabre.generation}"
     else:
         cfg = load_evolve_config(config).with_overrides(
             max_evaluations=max_evaluations, max_generations=max_generations, seed=seed,
-            time_limit=time_limit)
+            time_limit=time_limit, timeout=timeout)
         folder = out if out is not None else default_run_folder()
         run = EvolutionRun.create(cfg, folder, workers=workers, dask=dask)
         title = f"bolero evolve -> {folder}"

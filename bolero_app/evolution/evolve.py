@@ -110,6 +110,9 @@ class EvolutionRun:
         if layout.root.exists() and (not layout.root.is_dir() or any(layout.root.iterdir())):
             hint = " (continue it with --resume)" if is_run_folder(layout.root) else ""
             raise RunError(f"{layout.root}: exists and is not empty; choose a new --out{hint}")
+        from .preflight import check_setup
+
+        check_setup(config)  # a broken robot or binding fails here, before the folder exists
         layout.root.mkdir(parents=True, exist_ok=True)
         layout.checkpoints.mkdir()
         layout.best_dir.mkdir()
@@ -125,11 +128,11 @@ class EvolutionRun:
     def resume(cls, folder: str | Path, *, max_evaluations: int | None = None,
                max_generations: int | None = None, time_limit: float | None = None,
                workers: int | None = None, dask: str | None = None,
-               evaluator: Any = None) -> EvolutionRun:
+               evaluator: Any = None, timeout: float | None = None) -> EvolutionRun:
         """Continue the run in ``folder`` from its newest valid checkpoint.
 
-        Only the budget, the stop criteria and the time limit may change
-        (:data:`RESUME_MAY_CHANGE`, and the arguments); everything else comes
+        Only the budget, the stop criteria, the time limit and the evaluation timeout
+        may change (:data:`RESUME_MAY_CHANGE`, and the arguments); everything else comes
         from the checkpoint, and an edit of any other key of ``config.yml`` is refused.
         A damaged newest checkpoint (truncated, as by a full disk or a kill) gives way to
         the one before, with a :class:`RunWarning`; a folder without any (killed before
@@ -154,7 +157,10 @@ class EvolutionRun:
         on_disk = load_evolve_config(layout.config)
         config = on_disk.with_overrides(
             max_evaluations=max_evaluations, max_generations=max_generations,
-            time_limit=time_limit)
+            time_limit=time_limit, timeout=timeout)
+        from .preflight import check_setup
+
+        check_setup(config)  # the robot file may have changed since
         sabre = _newest_checkpoint(layout)
         if sabre is None:
             from sabre import Sabre
@@ -191,8 +197,9 @@ class EvolutionRun:
         from bolero_core.parallel import make_evaluator
         from locomotion_env import LocomotionTask
 
+        in_process = _workers(self.workers, self.dask) == 1  # cannot stop an evaluation
         return make_evaluator(LocomotionTask(self.config.env), workers=self.workers,
-                              dask=self.dask)
+                              dask=self.dask, timeout=None if in_process else self.config.timeout)
 
     def checkpoint_writer(self) -> Any:
         """The ``sabre.CheckpointWriter`` of this run: ``checkpoints/gen_NNNN.zip``, the
@@ -220,6 +227,7 @@ class EvolutionRun:
         """
         from sabre import stop_message
 
+        from .preflight import FailedGenerationHook
         from .run_hooks import STOP_FORMATS, LimitsHook, ProgressHook, RecordsHook
 
         if self.sabre.generation == 0 and not self.layout.checkpoint(0).is_file():
@@ -232,7 +240,8 @@ class EvolutionRun:
         own_evaluator = self._evaluator is None
         evaluator = self._make_evaluator() if own_evaluator else self._evaluator
         writer = self.checkpoint_writer()
-        hooks = [RecordsHook(self, started), writer, LimitsHook(stop, self.config.time_limit, started)]
+        hooks = [FailedGenerationHook(), RecordsHook(self, started), writer,
+                 LimitsHook(stop, self.config.time_limit, started)]
         if progress is not None:
             hooks.append(ProgressHook(progress, self.config.time_limit, started))
         status = "failed"

@@ -14,6 +14,7 @@
     Evolve:                          # optional, only bolero evolve reads it
       TimeLimit: 5                   # minutes of wall time; null: no limit
       KeepCheckpoints: 3             # newest checkpoints kept in RUN/checkpoints/
+      Timeout: 300                   # seconds one evaluation may run on a worker; null: none
 
 A file without ``Evolve`` is also a valid ``bolero run`` configuration. Errors name the
 file, the line and the key. :meth:`EvolveConfig.to_dict` gives the resolved
@@ -35,7 +36,7 @@ __all__ = ["EvolveConfig", "load_evolve_config", "default_evolve_config_path", "
            "SEARCH_TYPES", "ENVIRONMENT_TYPES"]
 
 #: Keys of the ``Evolve`` section and their defaults.
-EVOLVE_KEYS: dict[str, Any] = {"TimeLimit": None, "KeepCheckpoints": 3}
+EVOLVE_KEYS: dict[str, Any] = {"TimeLimit": None, "KeepCheckpoints": 3, "Timeout": 300.0}
 #: ``type:`` names of the BehaviorSearch section that bolero evolve runs.
 SEARCH_TYPES = ("sabre_behavior_search", "sabre_behaivor_search")
 #: ``type:`` names of the Environment section that bolero evolve runs.
@@ -62,6 +63,9 @@ class EvolveConfig:
         Wall-time limit (minutes).
     keep_checkpoints : int
         Newest checkpoints kept.
+    timeout : float or None
+        Seconds one evaluation may run on a worker process or Dask worker before
+        the worker is stopped and the evaluation re-run (``None``: no limit).
     source : Path or None
         The file it was read from.
     """
@@ -71,6 +75,7 @@ class EvolveConfig:
     time_limit: float | None = None
     keep_checkpoints: int = 3
     source: Path | None = None
+    timeout: float | None = EVOLVE_KEYS["Timeout"]
 
     @property
     def seed(self) -> int:
@@ -79,10 +84,12 @@ class EvolveConfig:
 
     def with_overrides(self, *, max_evaluations: int | None = None,
                        max_generations: int | None = None, seed: int | None = None,
-                       time_limit: float | None = None) -> EvolveConfig:
-        """A copy with the command line's budget, seed and time limit applied.
+                       time_limit: float | None = None,
+                       timeout: float | None = None) -> EvolveConfig:
+        """A copy with the command line's budget, seed, time limit and timeout applied.
 
-        ``None`` keeps a value; ``time_limit=0`` removes the time limit.
+        ``None`` keeps a value; ``time_limit=0`` removes the time limit, ``timeout=0``
+        the evaluation timeout.
         """
         from sabre import config_from_dict, config_to_dict
 
@@ -98,7 +105,11 @@ class EvolveConfig:
             limit = self.time_limit
         else:
             limit = None if time_limit == 0 else _time_limit(time_limit)
-        return replace(self, sabre=cfg, time_limit=limit)
+        if timeout is None:
+            seconds = self.timeout
+        else:
+            seconds = None if timeout == 0 else _timeout(timeout)
+        return replace(self, sabre=cfg, time_limit=limit, timeout=seconds)
 
     def to_dict(self) -> dict[str, Any]:
         """The resolved configuration (what ``RUN/config.yml`` holds)."""
@@ -112,7 +123,8 @@ class EvolveConfig:
             "Controller": {"MaxEvaluations": self.sabre.max_evaluations,
                            "GenerateFitnessLog": True, "LogResults": True,
                            "Seed": int(self.sabre.seed)},
-            "Evolve": {"TimeLimit": self.time_limit, "KeepCheckpoints": self.keep_checkpoints},
+            "Evolve": {"TimeLimit": self.time_limit, "KeepCheckpoints": self.keep_checkpoints,
+                       "Timeout": self.timeout},
         }
 
 
@@ -144,6 +156,15 @@ def _time_limit(value: Any, where: str = "") -> float | None:
         return None
     if isinstance(value, bool) or not isinstance(value, int | float) or not value > 0:
         raise ConfigError(f"{where}TimeLimit: expected a positive number of minutes or null, "
+                          f"got {value!r}")
+    return float(value)
+
+
+def _timeout(value: Any, where: str = "") -> float | None:
+    if value is None:
+        return None
+    if isinstance(value, bool) or not isinstance(value, int | float) or not 0 < value < float("inf"):
+        raise ConfigError(f"{where}Timeout: expected a positive number of seconds or null, "
                           f"got {value!r}")
     return float(value)
 
@@ -273,6 +294,8 @@ def load_evolve_config(path: str | Path | None = None) -> EvolveConfig:
     config = EvolveConfig(sabre=sabre_cfg, env=env_cfg,
                           time_limit=_time_limit(evolve.get("TimeLimit"),
                                                  loaded.where(("Evolve", "TimeLimit"))),
-                          keep_checkpoints=keep, source=path)
+                          keep_checkpoints=keep, source=path,
+                          timeout=_timeout(evolve.get("Timeout", EVOLVE_KEYS["Timeout"]),
+                                           loaded.where(("Evolve", "Timeout"))))
     return config.with_overrides(max_evaluations=options.get("n_episodes"),
                                  seed=options.get("seed"))
