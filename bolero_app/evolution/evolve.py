@@ -49,7 +49,8 @@ SPECIES_COLUMNS = ("generation", "species", "size", "best_fitness", "created")
 RESUME_MAY_CHANGE = frozenset({
     ("BehaviorSearch", "max_evaluations"), ("BehaviorSearch", "max_generations"),
     ("BehaviorSearch", "target_fitness"), ("BehaviorSearch", "max_stagnant_generations"),
-    ("Controller", "MaxEvaluations"), ("Evolve", "TimeLimit"), ("Evolve", "KeepCheckpoints")})
+    ("Controller", "MaxEvaluations"), ("Evolve", "TimeLimit"), ("Evolve", "KeepCheckpoints"),
+    ("Evolve", "Timeout")})
 
 
 def default_run_folder(root: Path | None = None) -> Path:
@@ -195,10 +196,13 @@ class EvolutionRun:
 
     def _make_evaluator(self) -> Any:
         from bolero_core.parallel import make_evaluator
-        from locomotion_env import LocomotionTask
+        from locomotion_env.noisy_evaluation import evaluation_task
 
+        ev = self.config.sabre.evaluation  # K episodes with common random numbers, or one
+        task = evaluation_task(self.config.env, ev.episodes, ev.aggregate,
+                               vars(ev.perturbations))
         in_process = _workers(self.workers, self.dask) == 1  # cannot stop an evaluation
-        return make_evaluator(LocomotionTask(self.config.env), workers=self.workers,
+        return make_evaluator(task, workers=self.workers,
                               dask=self.dask, timeout=None if in_process else self.config.timeout)
 
     def checkpoint_writer(self) -> Any:
@@ -462,5 +466,5 @@ def _check_unchanged(layout: RunLayout, on_disk: EvolveConfig, stored: Any) -> N
     where = f"{layout.config}:{line}" if line is not None else str(layout.config)
     raise RunError(f"{where}: {'.'.join(map(str, path))} was {old!r} when the run started and "
                    f"is now {new!r}; a resumed run keeps its configuration (only the budget, "
-                   "the stop criteria, TimeLimit and KeepCheckpoints may change): undo the edit, "
-                   f"or start a new run with --config {layout.config}")
+                   "the stop criteria, TimeLimit, KeepCheckpoints and Timeout may change): undo "
+                   f"the edit, or start a new run with --config {layout.config}")

@@ -7,7 +7,7 @@ import json
 import re
 
 import pytest
-from evolve_helpers import TINY_CONFIG, run_cli, write_tiny_config
+from evolve_helpers import TINY_CONFIG, run_cli, tiny_run, write_tiny_config
 
 from bolero_app.evolution import EvolutionRun, load_evolve_config
 from bolero_app.evolution.preflight import SetupError, check_generation
@@ -133,6 +133,21 @@ def test_timeout_goes_from_config_and_command_line_to_the_evaluator(capsys, tmp_
                                        "  Timeout: -1\n"))
     with pytest.raises(ConfigError, match=r"bad.yml:14: .*Timeout: expected a positive number"):
         load_evolve_config(bad)
+
+
+def test_the_timeout_may_change_when_a_run_is_resumed(capsys, tmp_path):
+    import shutil
+
+    run = tmp_path / "run"
+    shutil.copytree(tiny_run(), run)
+    config = run / "config.yml"
+    config.write_text(config.read_text().replace("Timeout: 300.0", "Timeout: 30.0"))
+    code, _, err = run_cli(capsys, "evolve", "--resume", run, "--workers", "1", "--quiet")
+    assert code == 0, err
+    assert load_evolve_config(config).timeout == 30.0
+    code, _, err = run_cli(capsys, "evolve", "--resume", run, "--timeout", "0", "--quiet")
+    assert code == 0, err
+    assert load_evolve_config(config).timeout is None
 
 
 @pytest.mark.slow  # four worker restarts
