@@ -10,12 +10,14 @@ these are the places where a file bagel accepts leaves that common ground. Each 
   a port named in an edge by a name c_bagel does not know, where c_bagel's fallback (port 0)
   is another port; a sub-graph file found along the search path or in the shipped library
   (c_bagel looks only next to the including file);
-- *the graph*: an EXTERN node (c_bagel needs its own C implementation); a graph level whose
-  only sorted edges are self-loops (c_bagel's sort then reads freed memory and crashes once
-  any other level was sorted before it); more than 256 edges at one port or more than 510
-  INPUT or OUTPUT nodes (c_bagel's fixed arrays: it fails to create the rest);
-- *a documented difference* (``fatal=False``): a MEDIAN merge, whose median of values with a
-  NaN among them is an arbitrary value in c_bagel and NaN in bagel.
+- *the graph*: an EXTERN node (c_bagel needs its own C implementation); a sub-graph level
+  whose only sorted edges are self-loops (c_bagel's sort then reads freed memory and crashes,
+  the parent level having been sorted before it); more than 256 edges at one port or more
+  than 510 INPUT or OUTPUT nodes (c_bagel's fixed arrays: it fails to create an edge and
+  crashes);
+- *notes* (``fatal=False``): a MEDIAN merge, whose median of values with a NaN among them is
+  an arbitrary value in c_bagel and NaN in bagel; a top-level graph whose only sorted edges
+  are self-loops (it crashes c_bagel only in a process that has sorted another graph).
 
 ``bolero graph validate --c-bagel`` prints them; ``bolero graph export --c-bagel`` refuses
 a graph with a fatal one and warns about the others. The export writes a flat file with
@@ -28,6 +30,7 @@ import os
 from dataclasses import dataclass
 
 from .model import Graph, Node
+from .order import unevaluated_nodes
 
 __all__ = ["Problem", "c_bagel_problems", "C_BAGEL_MAX_EDGES", "C_BAGEL_MAX_PORTS"]
 
@@ -97,7 +100,9 @@ def _where(graph: Graph, node: Node | None, path: str) -> str:
     return f"{head}: {inside}{node.describe()}"
 
 
-def _graph_problems(graph: Graph, path: str, out: list[Problem]) -> None:
+def _graph_problems(graph: Graph, path: str, out: list[Problem], sorted_: bool = True) -> None:
+    """Problems of one level and its sub-graphs; ``sorted_`` is False inside a SUBGRAPH node
+    that is never evaluated (c_bagel never sorts that level)."""
     for kind in ("INPUT", "OUTPUT"):
         count = sum(n.type == kind for n in graph.nodes)
         if count > C_BAGEL_MAX_PORTS:
@@ -114,12 +119,14 @@ def _graph_problems(graph: Graph, path: str, out: list[Problem]) -> None:
                                    "median is an arbitrary one of them, bagel's is NaN",
                                    fatal=False))
     relations = [e for e in graph.edges if not e.ignore_for_sort]
-    if relations and all(e.from_id == e.to_id for e in relations):
+    if sorted_ and relations and all(e.from_id == e.to_id for e in relations):
         node = graph.node(relations[0].from_id)
+        # a sub-graph level is always sorted after its parent; the top one crashes only in a
+        # process that has sorted another graph before
+        when = "" if path else " if it has sorted another graph before in the same process"
         out.append(Problem(f"{_where(graph, node, path)}: the only sorted edges of this graph "
                            "level are self-loops; c_bagel's sort then reads freed memory and "
-                           "crashes (once it has sorted another level); mark them "
-                           "ignore_for_sort: 1"))
+                           f"crashes{when}; mark them ignore_for_sort: 1", fatal=bool(path)))
     counts: dict[tuple, int] = {}
     for e in graph.edges:
         for key in (("input", e.to_id, e.to_input), ("output", e.from_id, e.from_output)):
@@ -132,6 +139,8 @@ def _graph_problems(graph: Graph, path: str, out: list[Problem]) -> None:
             out.append(Problem(f"{_where(graph, node, path)}: {count} edges at {kind} port "
                                f"{ports[port].name!r}; c_bagel keeps at most "
                                f"{C_BAGEL_MAX_EDGES} and fails to create the rest"))
+    never = {n.id for n in unevaluated_nodes(graph)}
     for node in graph.nodes:
         if node.type == "SUBGRAPH" and node.subgraph is not None:
-            _graph_problems(node.subgraph, f"{path}{node.name}/", out)
+            _graph_problems(node.subgraph, f"{path}{node.name}/", out,
+                            sorted_ and node.id not in never)

@@ -308,6 +308,10 @@ def test_level_whose_only_sorted_edges_are_self_loops_is_flagged(tmp_path):
         (problem,) = c_bagel_problems(g)
     assert problem.fatal and "in sub-graph s: node 'acc' (id 2)" in problem.text
     assert "self-loops" in problem.text and "crashes" in problem.text
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", bagel.BagelWarning)
+        (alone,) = c_bagel_problems(tmp_path / "child.yml")  # the first level c_bagel sorts
+    assert not alone.fatal and "if it has sorted another graph before" in alone.text
 
 
 def test_aliases_and_empty_port_mappings_are_flagged(tmp_path):
