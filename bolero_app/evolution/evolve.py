@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import json
 import math
+import sys
 import time
 import warnings
 from collections.abc import Callable
@@ -27,6 +28,7 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
+from .disk_full import disk_errors, remove_leftovers
 from .evolve_config import EvolveConfig, load_evolve_config
 from .layout import RunError, RunLayout, RunWarning, is_run_folder, read_json, unique_run_folder
 from .metadata import collect_metadata, now_iso, write_json
@@ -154,7 +156,7 @@ class EvolutionRun:
         if not is_run_folder(layout.root):
             raise RunError(f"{layout.root}: not a results folder of bolero evolve "
                            "(no config.yml and metadata.json)")
-        _remove_leftovers(layout)
+        remove_leftovers(layout)
         on_disk = load_evolve_config(layout.config)
         config = on_disk.with_overrides(
             max_evaluations=max_evaluations, max_generations=max_generations,
@@ -236,7 +238,8 @@ class EvolutionRun:
 
         if self.sabre.generation == 0 and not self.layout.checkpoint(0).is_file():
             try:  # before the clock starts: a run killed in generation 0 resumes from here
-                self.checkpoint_writer().write(self.sabre)
+                with disk_errors(self.layout):
+                    self.checkpoint_writer().write(self.sabre)
             except BaseException:
                 self._finish("failed", 0.0)
                 raise
@@ -250,9 +253,13 @@ class EvolutionRun:
             hooks.append(ProgressHook(progress, self.config.time_limit, started))
         status = "failed"
         try:
-            self.sabre.run(evaluator, hooks=hooks)
+            with disk_errors(self.layout):  # a full disk: one error naming the file
+                self.sabre.run(evaluator, hooks=hooks)
             self.stop_reason = stop_message(self.sabre.stop_reasons, STOP_FORMATS)
             status = "interrupted" if stop else "finished"
+        except RunError as exc:  # a broken setup or a full disk: metadata.json says why
+            self.stop_reason = str(exc)
+            raise
         except KeyboardInterrupt:
             status = "aborted"
             self.stop_reason = "aborted (second Ctrl-C) during a generation; resume from the last checkpoint"
@@ -354,11 +361,16 @@ class EvolutionRun:
 
     def _finish(self, status: str, session_time: float) -> None:
         total = self._elapsed_before + session_time
-        if self.sabre.generation > 0:
-            self._write_summary(status=status, wall_time=total)
+        # Called while an error propagates too: then a full disk must not hide that error.
+        # metadata.json first: on a nearly full disk its status matters most.
+        failing = sys.exc_info()[0] is not None
         self.metadata.update(status=status, end_time=now_iso(), stop_reason=self.stop_reason,
                              wall_time_s=total)
-        write_json(self.layout.metadata, self.metadata)
+        with disk_errors(self.layout, suppress=failing):
+            write_json(self.layout.metadata, self.metadata)
+        if self.sabre.generation > 0:
+            with disk_errors(self.layout, suppress=failing):
+                self._write_summary(status=status, wall_time=total)
 
 
 def _workers(workers: int | None, dask: str | None) -> int | None:
@@ -398,16 +410,6 @@ _SABRE_STOP_KEYS = tuple(key for section, key in sorted(RESUME_MAY_CHANGE)
 def _as_json(data: Any) -> Any:
     """``data`` as JSON gives it back (tuples become lists), for comparisons."""
     return json.loads(json.dumps(data))
-
-
-def _remove_leftovers(layout: RunLayout) -> None:
-    """Delete temporary files that a killed write left (checkpoints, logs, best graphs)."""
-    from sabre.checkpoint import remove_temporaries
-
-    remove_temporaries(layout.checkpoints, prefix="gen_")
-    remove_temporaries(layout.root)
-    for tmp in layout.best_dir.glob("*.yml.tmp"):  # bagel.save_graph's temporary name
-        tmp.unlink(missing_ok=True)
 
 
 def _newest_checkpoint(layout: RunLayout) -> Any:
