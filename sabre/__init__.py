@@ -14,7 +14,7 @@ progress, stop criteria of its own). See ``docs/sabre.md`` for the configuration
 the operators and checkpoints.
 """
 
-from .algorithm import Sabre, evaluation_seed
+from .algorithm import Sabre, evaluation_seed, generation_seed
 from .config import SabreConfig, config_from_dict, config_to_dict, load_config
 from .errors import CheckpointError, SabreConfigError, SabreError
 from .genome import FitnessMin, Genome
@@ -38,6 +38,7 @@ __all__ = [
     "config_to_dict",
     "default_config_path",
     "evaluation_seed",
+    "generation_seed",
     "load_config",
     "stop_message",
 ]

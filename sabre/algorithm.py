@@ -43,9 +43,10 @@ from .speciation import (
 )
 from .variation import cx_innovation, init_individual, mutate
 
-__all__ = ["Sabre", "GenerationReport", "evaluation_seed", "make_toolbox", "make_statistics"]
+__all__ = ["Sabre", "GenerationReport", "evaluation_seed", "generation_seed", "make_toolbox", "make_statistics"]
 
 _SEED_DOMAIN_EVALUATION = 1
+_SEED_DOMAIN_GENERATION = 3
 
 
 def evaluation_seed(seed: int, generation: int, index: int) -> int:
@@ -67,6 +68,22 @@ def evaluation_seed(seed: int, generation: int, index: int) -> int:
     """
     ss = np.random.SeedSequence(entropy=seed,
                                 spawn_key=(_SEED_DOMAIN_EVALUATION, generation, index))
+    return int(ss.generate_state(1, dtype=np.uint32)[0])
+
+
+def generation_seed(seed: int, generation: int) -> int:
+    """Seed shared by every evaluation of a generation (common random numbers).
+
+    A noisy evaluation (``evaluation.episodes`` > 1 or a perturbation) draws its K
+    episodes from this seed, so every individual of a generation sees the same draws
+    and the next generation new ones, whatever the worker count.
+
+    Returns
+    -------
+    seed : int
+        In [0, 2**32).
+    """
+    ss = np.random.SeedSequence(entropy=seed, spawn_key=(_SEED_DOMAIN_GENERATION, generation))
     return int(ss.generate_state(1, dtype=np.uint32)[0])
 
 
@@ -224,6 +241,9 @@ class Sabre:
         """Evaluation seeds of the individuals :meth:`ask` returned, in the same order."""
         if self.pending is None:
             raise SabreError("call ask() before pending_seeds()")
+        if self.config.evaluation.noisy:  # common random numbers
+            shared = generation_seed(self.config.seed, self.generation)
+            return [shared for g in self.pending if not g.fitness.valid]
         return [evaluation_seed(self.config.seed, self.generation, i)
                 for i, g in enumerate(self.pending) if not g.fitness.valid]
 

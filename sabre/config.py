@@ -32,6 +32,8 @@ __all__ = [
     "MERGE_TYPES",
     "OperatorRates",
     "PerturbationConfig",
+    "EvaluationConfig",
+    "EvaluationPerturbations",
     "StructureConfig",
     "SpeciationConfig",
     "SelectionConfig",
@@ -183,6 +185,37 @@ class CheckpointConfig:
 
 
 @dataclass
+class EvaluationPerturbations:
+    """What each episode of a noisy evaluation draws anew (locomotion)."""
+
+    start_pose_noise: float | None = _opt(
+        None, "std of the start joint angles (rad); null: the environment's StartPoseNoise",
+        low=0.0)
+    friction_spread: float = _opt(
+        0.0, "ground friction times 1 + u, u uniform in [-spread, spread]", low=0.0, high=0.99)
+    torso_mass_spread: float = _opt(
+        0.0, "torso mass and inertia times 1 + u, u uniform in [-spread, spread]", low=0.0,
+        high=0.99)
+
+
+@dataclass
+class EvaluationConfig:
+    """Noise-aware evaluation: K perturbed episodes with common random numbers."""
+
+    episodes: int = _opt(1, "episodes per evaluation (K)", low=1, high=1000)
+    aggregate: str = _opt("mean", "fitness of the K episodes: mean or median",
+                          choices=("mean", "median"))
+    perturbations: EvaluationPerturbations = field(default_factory=EvaluationPerturbations)
+
+    @property
+    def noisy(self) -> bool:
+        """True when the episodes are drawn (then a generation shares its seed)."""
+        p = self.perturbations
+        return (self.episodes > 1 or bool(p.start_pose_noise) or p.friction_spread > 0
+                or p.torso_mass_spread > 0)
+
+
+@dataclass
 class SabreConfig:
     """All settings of a SABRE run (see ``docs/sabre.md``)."""
 
@@ -209,6 +242,7 @@ class SabreConfig:
     speciation: SpeciationConfig = field(default_factory=SpeciationConfig)
     selection: SelectionConfig = field(default_factory=SelectionConfig)
     checkpoint: CheckpointConfig = field(default_factory=CheckpointConfig)
+    evaluation: EvaluationConfig = field(default_factory=EvaluationConfig)
     source: str | None = field(default=None, metadata={"internal": True})
 
     def __post_init__(self) -> None:

@@ -69,6 +69,14 @@ selection:
   min_species_size: 2
   reevaluate_elites: false
 
+evaluation:                   # noise-aware evaluation (docs/evolve.md, Noise-aware evaluation)
+  episodes: 1                 # K episodes per evaluation; > 1 or a perturbation: common random numbers
+  aggregate: mean             # fitness of the K episodes: mean or median
+  perturbations:              # drawn anew for each episode, the same for a whole generation
+    start_pose_noise: null    # std of the start joint angles (rad); null: the Environment's
+    friction_spread: 0.0      # ground friction times 1 + u, u uniform in [-spread, spread]
+    torso_mass_spread: 0.0    # torso mass and inertia likewise
+
 checkpoint:
   path: null                  # e.g. runs/sabre.ckpt; written atomically after every generation
   every: 1
