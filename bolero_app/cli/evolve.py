@@ -1,7 +1,8 @@
 """``bolero evolve`` and ``bolero report``: locomotion evolution and its results.
 
-The work is done by :mod:`bolero_app.evolution`; these commands parse options, show
-progress on stderr and print the results folder on stdout (``docs/evolve.md``).
+The work is done by :mod:`bolero_app.evolution` (a session of ``bolero evolve``:
+:mod:`~bolero_app.evolution.session`); these commands parse options and print the results
+folder on stdout, the progress and messages on stderr (``docs/evolve.md``).
 """
 
 from __future__ import annotations
@@ -25,21 +26,6 @@ def _check_resume_options(resume: Path | None, config: Path | None, seed: int | 
         if value is not None:
             raise typer.BadParameter(f"{name} cannot change a run that is resumed; --resume "
                                      "continues the run in its own folder with its own config")
-
-
-def _final_message(run, summary: dict) -> str:
-    from ..evolution.progress import format_duration
-
-    best = summary.get("best_metrics", {})
-    speed = best.get("mean_speed")
-    walk = "-" if speed is None else f"{speed:.3f} m/s"
-    collided = " (collided)" if best.get("collided") else ", no collision"
-    fitness = summary.get("best_fitness")
-    fitness_text = "-" if fitness is None else f"{fitness:.6g}"
-    return (f"{run.stop_reason}: best fitness {fitness_text}, forward speed {walk}{collided}; "
-            f"{summary.get('evaluations', 0)} evaluations in "
-            f"{format_duration(summary.get('wall_time_s'))}. Results: {run.layout.root} "
-            f"(plots and video: bolero report {run.layout.root})")
 
 
 def evolve_cmd(
@@ -71,51 +57,16 @@ def evolve_cmd(
     Ctrl-C or SIGTERM stops after the current generation's checkpoint (exit 130 or 143; a
     second one aborts); --resume DIR continues exactly where the run stopped.
     """
-    from ..evolution.evolve import EvolutionRun, StopFlag, default_run_folder, sigint_stops
-    from ..evolution.evolve_config import load_evolve_config
-    from ..evolution.progress import LineProgress, LiveProgress
+    from ..evolution.session import evolve_session
 
     _check_resume_options(resume, config, seed, out)
-    if resume is not None:
-        run = EvolutionRun.resume(resume, max_evaluations=max_evaluations,
-                                  max_generations=max_generations, time_limit=time_limit,
-                                  workers=workers, dask=dask, timeout=timeout)
-        title = f"bolero evolve: resuming {resume} at generation {run.sabre.generation}"
-    else:
-        cfg = load_evolve_config(config).with_overrides(
-            max_evaluations=max_evaluations, max_generations=max_generations, seed=seed,
-            time_limit=time_limit, timeout=timeout)
-        folder = out if out is not None else default_run_folder()
-        run = EvolutionRun.create(cfg, folder, workers=workers, dask=dask)
-        title = f"bolero evolve -> {folder}"
-    if quiet:
-        display = None
-    elif console.is_terminal:
-        display = LiveProgress(console, title)
-    else:
-        console.print(title, highlight=False, soft_wrap=True)
-        display = LineProgress(console)
-    flag = StopFlag()
-
-    def on_ctrl_c() -> None:
-        if display is not None:
-            display.set_note(f"[yellow]{flag.reason}: stopping after this generation's "
-                             "checkpoint (a second Ctrl-C or SIGTERM aborts)[/yellow]")
-
-    with sigint_stops(flag, on_ctrl_c):
-        if display is None:
-            summary = run.run(stop=flag)
-        else:
-            with display:
-                summary = run.run(progress=display, stop=flag)
-    if not quiet:
-        console.print(_final_message(run, summary), highlight=False, soft_wrap=True)
-        if flag:
-            console.print(f"continue with: bolero evolve --resume {run.layout.root}",
-                          highlight=False, soft_wrap=True)
-    typer.echo(str(run.layout.root))
-    if flag.exit_status:  # stopped by a signal: 130 (Ctrl-C) or 143 (SIGTERM), as a shell expects
-        raise typer.Exit(flag.exit_status)
+    result = evolve_session(console, config=config, resume=resume, out=out, seed=seed,
+                            max_evaluations=max_evaluations, max_generations=max_generations,
+                            time_limit=time_limit, timeout=timeout, workers=workers, dask=dask,
+                            quiet=quiet)
+    typer.echo(str(result.folder))
+    if result.exit_status:  # stopped by a signal: 130 (Ctrl-C) or 143 (SIGTERM), as a shell expects
+        raise typer.Exit(result.exit_status)
 
 
 def report_cmd(
