@@ -101,6 +101,10 @@ edges:
 - {fromNodeId: 2, toNodeId: 2, weight: 1}
 """
     g = load(text)
+    with pytest.warns(bagel.BagelWarning, match=r"node 'lonely' .*never evaluated"):
+        assert bagel.evaluation_order(g) == []
+    assert [n.name for n in bagel.unevaluated_nodes(g)] == ["lonely"]
+    assert bagel.delay_edges(g) == []  # its edges carry nothing
     with pytest.warns(bagel.BagelWarning, match="never evaluated"):
         results = outputs(g, [[1.0]] * 3)
     assert_bits(results, [[1.0], [1.0], [1.0]])

@@ -249,28 +249,6 @@ edges:
     assert evaluate(g, [1.0], steps=3) == [[1.0], [3.0], [7.0]]
 
 
-def test_node_connected_only_by_ignored_edges_is_never_evaluated():
-    # c_bagel evaluates only the nodes of its sorted relation list: 'lonely' (bias 2) is in
-    # none, so its output stays 0 and y = x + 0 (measured with c_bagel: 1, 1, 1)
-    text = """\
-nodes:
-- {id: 1, type: INPUT, name: x}
-- {id: 2, type: PIPE, name: lonely, inputs: [{name: in1, type: SUM, bias: 2.0, default: 0}]}
-- {id: 3, type: OUTPUT, name: y}
-edges:
-- {fromNodeId: 1, toNodeId: 3, weight: 1}
-- {fromNodeId: 2, toNodeId: 3, weight: 1, ignore_for_sort: 1}
-- {fromNodeId: 2, toNodeId: 2, weight: 1}
-"""
-    g = bagel.Graph.from_yaml_string(text)
-    with pytest.warns(bagel.BagelWarning, match=r"node 'lonely' .*never evaluated"):
-        order = bagel.evaluation_order(g)
-    assert order == [] and [n.name for n in bagel.unevaluated_nodes(g)] == ["lonely"]
-    assert bagel.delay_edges(g) == []  # its edges carry nothing
-    with pytest.warns(bagel.BagelWarning):
-        assert evaluate(g, [1.0], steps=3) == [[1.0], [1.0], [1.0]]
-
-
 def test_subgraph_path_runs_within_the_parent_step():
     # b_echo = 2x + 0.5 the same step: a path from child input to child output has no delay
     g = bagel.load_graph(BAGEL_DATA / "two_counters.yml")
