@@ -1,7 +1,7 @@
 """The ``bolero`` command line.
 
 Each command group lives in its own module and imports heavy packages only
-inside the command that needs them. An expected error (a bad graph, config or
+inside the command that needs them; :mod:`.app` assembles them into one typer app. An expected error (a bad graph, config or
 robot file) prints one red line and exits with status 2; a traceback is shown only
 with ``--verbose``.
 """
@@ -13,7 +13,8 @@ import sys
 
 from rich.markup import escape
 
-from .app import app, console, is_user_error
+from .app import app
+from .output import console, is_user_error
 from .stderr_lines import one_line_stderr
 
 __all__ = ["main", "app"]

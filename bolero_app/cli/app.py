@@ -11,9 +11,8 @@ from __future__ import annotations
 import typer
 
 from . import env, evolve, graph, graph_cpg, graph_export, plot_cpg, plot_run, run
-from .output import console, is_user_error
 
-__all__ = ["app", "console", "is_user_error"]
+__all__ = ["app"]
 
 app = typer.Typer(
     name="bolero",
