@@ -201,7 +201,8 @@ class Catapult(ContextualEnvironment):
         hits = (self.segments_[:-1, 0] <= x) & (x <= self.segments_[1:, 0])
         if not np.any(hits):
             raise CatapultError(
-                f"the throw (v={v:g} m/s, theta={theta:g} rad) does not meet the surface, "
+                f"Could not intersect trajectory and surface: the throw (v={v:g} m/s, "
+                f"theta={theta:g} rad) does not meet the surface, "
                 f"which ends at x={self.segments_[-1, 0]:g} m; extend the segments"
             )
         return float(x[hits].min())

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import numbers
+
 import numpy as np
 
 from ..errors import BoleroError
@@ -46,7 +48,8 @@ class SkOptOptimizer(Optimizer):
     acq_optimizer : str, optional (default: 'auto')
         'sampling', 'lbfgs' or 'auto' (lbfgs for a GP, sampling for the tree models).
     random_state : int, numpy.random.Generator or RandomState, optional
-        Seed; a generator is turned into an integer seed for skopt.
+        Seed: an int or a RandomState is skopt's own (the same samples as
+        BOLeRo's wrapper); a Generator gives skopt a seed drawn from it.
 
     Raises
     ------
@@ -75,7 +78,7 @@ class SkOptOptimizer(Optimizer):
         if len(dimensions) != n_params:
             raise ValueError(f"Number of dimensions ({n_params}) does not match the search "
                              f"space ({len(dimensions)} dimensions)")
-        seed = int(check_random_state(self.random_state).integers(2**31 - 1))
+        seed = self._skopt_seed()
         self.opt_ = skopt.Optimizer(
             dimensions, base_estimator=self.base_estimator,
             n_initial_points=int(self.n_random_starts), acq_func=self.acq_func,
@@ -84,6 +87,14 @@ class SkOptOptimizer(Optimizer):
         self.best_params_ = None
         self.best_reward_ = -np.inf
         self.params_ = None
+
+    def _skopt_seed(self):
+        # an int (or a RandomState) goes to skopt as it is, so a seed gives skopt's own
+        # stream, as in BOLeRo; a Generator gives a seed drawn from it
+        if self.random_state is None or isinstance(
+                self.random_state, numbers.Integral | np.random.RandomState):
+            return self.random_state
+        return int(check_random_state(self.random_state).integers(2**31 - 1))
 
     def get_next_parameters(self, params: np.ndarray) -> None:
         self.params_ = np.asarray(self.opt_.ask(), dtype=float)

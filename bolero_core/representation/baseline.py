@@ -108,8 +108,10 @@ class DummyBehavior(BlackBoxBehavior):
 
     def init(self, n_inputs: int, n_outputs: int) -> None:
         self.n_outputs_ = int(n_outputs)
-        self.params_ = (None if self.initial_params is None
-                        else check_vector(self.initial_params, "initial_params", self.n_outputs_))
+        if self.initial_params is not None:
+            self.params_ = check_vector(self.initial_params, "initial_params", self.n_outputs_)
+        else:  # no outputs: the empty vector is the only parameter vector
+            self.params_ = np.empty(0) if self.n_outputs_ == 0 else None
 
     def set_meta_parameters(self, keys: Sequence[str], meta_parameters: Sequence) -> None:
         _reject_meta_parameters("DummyBehavior", keys)

@@ -24,7 +24,8 @@ from .validation import check_vector
 __all__ = ["CartesianDMPBehavior", "PERMITTED_CSDMP_METAPARAMETERS"]
 
 PERMITTED_CSDMP_METAPARAMETERS = ("x0", "g", "q0", "qg", "execution_time")
-_IDENTITY = np.array([1.0, 0.0, 0.0, 0.0])
+# BOLeRo's default start and goal orientation (w, x, y, z): half a turn about x
+_DEFAULT_ORIENTATION = np.array([0.0, 1.0, 0.0, 0.0])
 _MODEL_KEYS = ("cs_execution_time", "cs_dt", "ft_weights")
 
 
@@ -63,7 +64,8 @@ class CartesianDMPBehavior(BlackBoxBehavior):
     x0, g : array, shape (3,)
         Start and goal position.
     q0, qg : array, shape (4,)
-        Start and goal orientation (``w, x, y, z``).
+        Start and goal orientation (``w, x, y, z``); BOLeRo's default
+        ``[0, 1, 0, 0]`` (half a turn about x) until set.
     dmp_ : movement_primitives.dmp.CartesianDMP
         The underlying movement primitive.
     """
@@ -85,17 +87,16 @@ class CartesianDMPBehavior(BlackBoxBehavior):
         self.int_dt = float(int_dt)
         self.x0 = np.zeros(3)
         self.g = np.zeros(3)
-        self.q0 = _IDENTITY.copy()
-        self.qg = _IDENTITY.copy()
+        self.q0 = _DEFAULT_ORIENTATION.copy()
+        self.qg = _DEFAULT_ORIENTATION.copy()
         self.dmp_ = None
 
     def init(self, n_inputs: int, n_outputs: int) -> None:
         """Build the DMP; inputs and outputs must both be 7 (position + quaternion)."""
-        if n_inputs != 7 or n_outputs != 7:
-            raise BoleroError(
-                f"a Cartesian DMP needs 7 inputs and 7 outputs (x, y, z, qw, qx, qy, qz), "
-                f"got {n_inputs} and {n_outputs}"
-            )
+        for what, n in (("inputs", n_inputs), ("outputs", n_outputs)):
+            if n != 7:
+                raise BoleroError(f"Number of {what} must be 7 (x, y, z, qw, qx, qy, qz) for "
+                                  f"a Cartesian DMP, got {n}")
         model = None
         if self.configuration_file is not None:
             model = read_yaml(self.configuration_file, _MODEL_KEYS)
@@ -189,8 +190,10 @@ class CartesianDMPBehavior(BlackBoxBehavior):
 
         Parameters
         ----------
-        X : array, shape (7, n_steps, 1) or (n_steps, 7)
-            Demonstrated poses sampled uniformly over ``execution_time``.
+        X : array, shape (7, n_steps), (7, n_steps, 1) or (n_steps, 7)
+            Demonstrated poses sampled uniformly over ``execution_time``;
+            BOLeRo's layouts put the 7 pose values first (a (7, 7) array is
+            read that way too).
         alpha : float, optional (default: 0)
             Ridge regularisation of the weight regression.
         allow_final_velocity : bool, optional (default: False)
@@ -200,6 +203,9 @@ class CartesianDMPBehavior(BlackBoxBehavior):
         -----
         Start and goal are set to the demonstration's.
         """
+        X = np.asarray(X, dtype=float)
+        if X.ndim == 2 and X.shape[0] == 7:  # BOLeRo's (7, n_steps)
+            X = X[:, :, np.newaxis]
         Y = one_demonstration(X, 7).copy()
         Y[:, 3:] /= np.linalg.norm(Y[:, 3:], axis=1, keepdims=True)
         T = np.linspace(0.0, self.execution_time, len(Y))
@@ -225,6 +231,25 @@ class CartesianDMPBehavior(BlackBoxBehavior):
             "ft_weights": self.dmp_.get_weights().reshape(6, -1),
             "meta_parameters": {"x0": self.x0, "g": self.g, "q0": self.q0, "qg": self.qg},
         })
+
+    def save_config(self, filename: str | Path) -> None:
+        """Write the meta-parameters (BOLeRo's ``dmp_*`` configuration keys)."""
+        write_yaml(filename, {
+            "name": "CartesianDMPBehavior",
+            "dmp_execution_time": self.execution_time,
+            "dmp_startPosition": np.hstack((self.x0, self.q0)),
+            "dmp_endPosition": np.hstack((self.g, self.qg)),
+        })
+
+    def load_config(self, filename: str | Path) -> None:
+        """Read meta-parameters written by :meth:`save_config` (poses of 7 values)."""
+        config = read_yaml(filename, ("dmp_execution_time", "dmp_startPosition",
+                                      "dmp_endPosition"))
+        start = check_vector(config["dmp_startPosition"], "dmp_startPosition", 7)
+        end = check_vector(config["dmp_endPosition"], "dmp_endPosition", 7)
+        self.set_meta_parameters(["execution_time", "x0", "q0", "g", "qg"],
+                                 [config["dmp_execution_time"], start[:3], start[3:],
+                                  end[:3], end[3:]])
 
     @classmethod
     def load(cls, filename: str | Path) -> CartesianDMPBehavior:

@@ -41,8 +41,10 @@ class DMPBehavior(StateLayout, BlackBoxBehavior):
     The DMP integrates from the state the environment reports (closed loop, as
     in BOLeRo): step ``k`` produces the desired state at time ``k * dt``, from
     the start state at ``k = 0`` to the end at ``execution_time``;
-    :meth:`can_step` is False afterwards and further steps hold the last
-    position with zero velocity and acceleration.
+    :meth:`can_step` is False afterwards, and further steps go on integrating
+    (the forcing term has decayed), so the movement keeps converging to the
+    goal as BOLeRo's DMP does: the Ijspeert formulation ends about 5e-5 of the
+    distance short of it at ``execution_time``.
 
     Parameters
     ----------
@@ -119,7 +121,7 @@ class DMPBehavior(StateLayout, BlackBoxBehavior):
         """
         if n_inputs != n_outputs:
             raise BoleroError(
-                f"input and output dimensions must match, got {n_inputs} inputs and "
+                f"Input and output dimensions must match, got {n_inputs} inputs and "
                 f"{n_outputs} outputs"
             )
         if n_inputs % 3 != 0:
@@ -214,10 +216,8 @@ class DMPBehavior(StateLayout, BlackBoxBehavior):
             self.y_[:] = self.dmp_.start_y
             self.yd_[:] = self.dmp_.start_yd
             self.ydd_[:] = self.dmp_.start_ydd
-        elif k < self.n_steps_:
-            self._integrate(self.dmp_, (k - 1) * self.dt)
         else:
-            self._hold()
+            self._integrate(self.dmp_, (k - 1) * self.dt)
         self.step_index_ = k + 1
 
     def can_step(self) -> bool:

@@ -138,6 +138,7 @@ class ProMPBehavior(BlackBoxBehavior):
             self.n_features = int(model["n_features"])
         promp = import_movement_primitives("promp")
         self.promp_ = promp.ProMP(n, n_weights_per_dim=self.n_features)
+        self.weights_set_ = model is not None  # no made-up movement before weights are given
         if model is not None:
             mean = np.asarray(model["weight_mean"], dtype=float)
             cov = np.asarray(model["weight_cov"], dtype=float)
@@ -228,7 +229,17 @@ class ProMPBehavior(BlackBoxBehavior):
             outputs[2 * n :] = self.covariances_[i].ravel()
 
     def step(self) -> None:
-        """Advance to the next time step."""
+        """Advance to the next time step.
+
+        Raises
+        ------
+        BoleroError
+            If no weights were given yet (:meth:`set_params`, :meth:`imitate` or a
+            model file), as in BOLeRo.
+        """
+        if not self.weights_set_:
+            raise BoleroError("ProMPBehavior: the weights are not set; call set_params or "
+                              "imitate first, or load a model (configuration_file)")
         self.step_index_ += 1
 
     def can_step(self) -> bool:
@@ -261,6 +272,7 @@ class ProMPBehavior(BlackBoxBehavior):
             L[np.tril_indices(n_w)] = params[n_w:]
             cov = L @ L.T
         self.promp_.from_weight_distribution(params[:n_w].copy(), cov)
+        self.weights_set_ = True
         self._update()
 
     # -- imitation and open loop --------------------------------------------------------
@@ -277,6 +289,7 @@ class ProMPBehavior(BlackBoxBehavior):
         Ys = demonstrations(X, self.n_task_dims)
         Ts = np.tile(np.linspace(0.0, self.execution_time, Ys.shape[1]), (len(Ys), 1))
         self.promp_.imitate(Ts.copy(), Ys, n_iter=self.n_iter)
+        self.weights_set_ = True
         self._update()
 
     def trajectory(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -95,6 +95,6 @@ def check_meta_parameter_keys(keys: Iterable[str], permitted: Iterable[str], own
     for key in keys:
         if key not in permitted:
             raise BoleroError(
-                f"meta-parameter {key!r} is not allowed for {owner}, use one of "
+                f"Meta parameter {key!r} is not allowed for {owner}, use one of "
                 f"{permitted}{did_you_mean(key, permitted)}"
             )

@@ -136,7 +136,7 @@ class _FakeSkoptOptimizer:
     points = [[0.5, 0.5], [0.0, 0.0], [1.0, 1.0]]
 
     def __init__(self, dimensions, **kwargs):
-        self.told, self.i = [], 0
+        self.told, self.i, self.kwargs = [], 0, kwargs
 
     def ask(self):
         point = self.points[self.i % len(self.points)]
@@ -182,3 +182,57 @@ def test_dmp_sequence_shows_its_resolved_sizes_and_subgoals():
         seq.get_subgoal(4)
     with pytest.raises(ValueError, match="Input and output dimensions"):
         DMPSequence(2).init(3, 4)
+
+
+def test_skopt_gets_an_int_seed_as_it_is(monkeypatch):
+    monkeypatch.setitem(sys.modules, "skopt", types.SimpleNamespace(Optimizer=_FakeSkoptOptimizer))
+    opt = SkOptOptimizer(random_state=7)
+    opt.init(2)
+    assert opt.opt_.kwargs["random_state"] == 7  # skopt's own stream, as BOLeRo's wrapper
+    opt = SkOptOptimizer(random_state=np.random.default_rng(0))
+    opt.init(2)
+    assert isinstance(opt.opt_.kwargs["random_state"], int)
+
+
+def test_cartesian_dmp_defaults_layout_and_config_as_bolero(tmp_path):
+    from bolero_core.representation import CartesianDMPBehavior
+
+    beh = CartesianDMPBehavior(n_features=5)
+    beh.init(7, 7)
+    assert_array_equal(beh.q0, [0.0, 1.0, 0.0, 0.0])  # BOLeRo's default orientation
+    assert_array_equal(beh.trajectory()[-1], [0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0])
+    with pytest.raises(ValueError, match="Number of outputs must be 7"):
+        CartesianDMPBehavior().init(7, 6)
+    # BOLeRo's (7, n_steps) demonstration layout and (n_steps, 7) give the same weights
+    poses = np.tile([0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0], (101, 1))
+    poses[:, 0] = np.linspace(0.0, 1.0, 101) ** 2
+    beh.imitate(poses.T)
+    bolero_layout = beh.get_params()
+    beh.imitate(poses)
+    assert_array_equal(beh.get_params(), bolero_layout)
+    beh.set_meta_parameters(["x0", "g", "execution_time"], [[1.0, 2.0, 3.0], [0.0, 0.0, 1.0], 0.5])
+    beh.save_config(tmp_path / "config.yaml")
+    other = CartesianDMPBehavior(n_features=5)
+    other.init(7, 7)
+    other.load_config(tmp_path / "config.yaml")
+    assert other.execution_time == 0.5
+    assert_array_equal(other.x0, [1.0, 2.0, 3.0])
+    assert_array_equal(other.qg, [1.0, 0.0, 0.0, 0.0])
+
+
+def test_messages_carry_bolero_key_phrases():
+    from bolero_core.environment import Catapult
+    from bolero_core.representation import DMPBehavior
+
+    with pytest.raises(ValueError, match="Input and output dimensions must match"):
+        DMPBehavior().init(3, 6)
+    beh = DMPBehavior()
+    beh.init(3, 3)
+    with pytest.raises(ValueError, match="Meta parameter 'unknown' is not allowed"):
+        beh.set_meta_parameters(["unknown"], [None])
+    env = Catapult(segments=[(0, 0), (5, 0)], context_interval=(0, 10), random_state=0)
+    env.init()
+    env.reset()
+    env.set_inputs(np.array([10.0, np.deg2rad(45)]))
+    with pytest.raises(ValueError, match="Could not intersect trajectory and surface"):
+        env.step_action()

@@ -111,17 +111,28 @@ def test_takes_start_from_first_input():
     assert_allclose(beh.x0, [0.7])
 
 
-def test_steps_after_the_end_hold_position():
+def test_steps_after_the_end_keep_converging_to_the_goal():
     beh = DMPBehavior()
     beh.init(3, 3)
     beh.set_meta_parameters(["g"], [np.ones(1)])
+    _, states = run(beh, np.zeros(1))
+    assert abs(states[-1, 0] - 1.0) > 4e-5  # the spring is ~5e-5 short at execution_time
+    xva = states[-1].copy()
+    for _ in range(30):  # as BOLeRo's DMP, stepping on integrates towards the goal
+        beh.set_inputs(xva)
+        beh.step()
+        beh.get_outputs(xva)
+        assert not beh.can_step()
+    assert abs(xva[0] - 1.0) < 1.5e-5
+    assert abs(xva[1]) < 1e-3 and abs(xva[2]) < 1e-2
+    # at the goal at rest it stays there exactly
+    beh.set_meta_parameters(["x0", "g"], [np.zeros(1), np.zeros(1)])
     _, states = run(beh, np.zeros(1))
     xva = states[-1].copy()
     beh.set_inputs(xva)
     beh.step()
     beh.get_outputs(xva)
-    assert xva[0] == states[-1, 0]
-    assert_array_equal(xva[1:], 0.0)
+    assert_array_equal(xva, 0.0)
 
 
 def test_execution_time_scales_trajectory():
@@ -219,7 +230,7 @@ def test_cartesian_dmp_imitates_pose_trajectory(tmp_path):
     assert_allclose(np.linalg.norm(X[:, 3:], axis=1), 1.0, atol=1e-9)
     beh.save(tmp_path / "cart.yaml")
     assert_array_equal(CartesianDMPBehavior.load(tmp_path / "cart.yaml").trajectory(), X)
-    with pytest.raises(BoleroError, match="7 inputs"):
+    with pytest.raises(BoleroError, match="Number of inputs must be 7"):
         CartesianDMPBehavior().init(6, 6)
 
 

@@ -61,6 +61,10 @@ def test_steps_output_mean_and_covariance():
     beh = ProMPBehavior(n_features=10, use_covar=True)
     beh.init(4, 4 + 16)
     beh.set_meta_parameters(["x0"], [[0.2, -0.1]])
+    beh.set_inputs(np.zeros(4))
+    with pytest.raises(BoleroError, match="weights are not set"):
+        beh.step()  # as BOLeRo: no movement before the weights are given
+    beh.set_params(beh.get_params())
     Y, Yd, cov = beh.trajectory()
     outputs = np.zeros(20)
     rows = []

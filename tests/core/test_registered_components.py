@@ -19,7 +19,7 @@ from bolero_core.behavior_search.base import BehaviorSearch, ContextualBehaviorS
 from bolero_core.environment.base import ContextualEnvironment, Environment
 from bolero_core.errors import RegistryError
 from bolero_core.optimizer.base import ContextualOptimizer, Optimizer
-from bolero_core.representation.base import Behavior
+from bolero_core.representation.base import Behavior, BlackBoxBehavior
 
 
 def _contextual_objective():
@@ -160,6 +160,8 @@ def run_behavior(behavior, name):
     n_inputs, n_outputs = BEHAVIOR_SIZES.get(name, (3, 2))
     behavior.init(n_inputs, n_outputs)
     behavior.set_meta_parameters([], [])
+    if isinstance(behavior, BlackBoxBehavior):  # a ProMP runs only once it has weights
+        behavior.set_params(behavior.get_params())
     outputs, trace = np.zeros(n_outputs), []
     for t in range(20):
         behavior.set_inputs(np.full(n_inputs, 0.1 * t))
