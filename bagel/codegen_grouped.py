@@ -27,12 +27,15 @@ read each other's outputs.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from .codegen_batch import _BINARY, _EPS, _NEG_SLOPE, _PASS, _UNARY, BatchCode
 from .codegen_batch import _Gen as _NodeGen
-from .dataflow import Dataflow
+from .dataflow import Dataflow, analyse
 from .plan import OpPlan, Plan
 
-__all__ = ["GroupedCode", "generate_grouped_source", "grouped_or_per_node", "levels", "groups"]
+__all__ = ["GroupedCode", "generate_grouped_source", "grouped_or_per_node", "levels", "groups",
+           "group_slots"]
 
 
 def levels(ops: list[OpPlan], flow: Dataflow) -> list[int]:
@@ -75,6 +78,30 @@ def groups(ops: list[OpPlan], flow: Dataflow) -> list[list[int]]:
             key = (level[k], op.kind, _signature(op))
         keyed.setdefault(key, []).append(k)
     return sorted(keyed.values(), key=lambda g: (level[g[0]], g[0]))
+
+
+def group_slots(plan: Plan) -> Plan:
+    """``plan`` with its value slots renumbered so that the outputs of each group
+    (:func:`groups`) are consecutive rows, in the group's order (the graph outputs keep the
+    last slots). Slot numbers are names only, so every back-end computes the same numbers on
+    the renumbered plan; the grouped code then reads and writes whole blocks of rows, which
+    numpy handles as one flat loop instead of one loop per row."""
+    ops = plan.live_ops()
+    n_out = len(plan.outputs)
+    fixed = set(plan.outputs)
+    order = [s for ks in groups(ops, analyse(ops)) for k in ks for s in ops[k].outs
+             if s not in fixed]
+    seen = set(order)
+    order += [s for s in range(plan.n_slots) if s not in seen and s not in fixed]
+    row = {s: r for r, s in enumerate(order)}
+    row.update((s, plan.n_slots - n_out + j) for j, s in enumerate(plan.outputs))
+
+    def op_rows(op: OpPlan) -> OpPlan:
+        ports = [replace(p, edges=[(row[s], w) for s, w in p.edges]) for p in op.ports]
+        return replace(op, ports=ports, outs=[row[s] for s in op.outs])
+
+    return replace(plan, ops=[op_rows(op) for op in plan.ops],
+                   outputs=[row[s] for s in plan.outputs])
 
 
 def _stride(slots: list[int]) -> int | None:

@@ -53,7 +53,10 @@ class Compiled:
         from .parameters import ParameterView
 
         view = ParameterView(graph)
-        self.plan: Plan = build_plan(graph)
+        from .codegen_grouped import group_slots
+
+        # slots renumbered for the grouped batched code (names only: no number changes)
+        self.plan: Plan = group_slots(build_plan(graph))
         self.names: list[str] = list(view.names)
         self.index: dict[str, int] = {n: i for i, n in enumerate(self.names)}
         self.lower: np.ndarray = view.lower.copy()

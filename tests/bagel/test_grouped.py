@@ -184,3 +184,28 @@ edges:
     g.edges.clear()
     g.add_edge(1, 0, 3, 0, 1.0)
     assert type(grouped_or_per_node(build_plan(g))) is GroupedCode
+
+
+def test_group_slots_renumbers_without_changing_a_number():
+    from bagel.codegen_grouped import group_slots
+    from bagel.codegen_scalar import ScalarProgram
+
+    rng = np.random.default_rng(11)
+    for _ in range(10):
+        graph = replicated(rng, 3)
+        plan = build_plan(graph)
+        renamed = group_slots(plan)
+        written = sorted(s for op in renamed.ops for s in op.outs)
+        assert len(set(written)) == len(written) and set(written) <= set(range(plan.n_slots))
+        n_out = len(plan.outputs)
+        assert renamed.outputs == list(range(plan.n_slots - n_out, plan.n_slots))
+        table = graph.compile().all_parameters().tolist()
+        xs = random_inputs(rng, 6, (2,))
+        a, b = ScalarProgram(plan, table), ScalarProgram(renamed, table)
+        np.testing.assert_array_equal(_bits([a.step(list(x)) for x in xs]),
+                                      _bits([b.step(list(x)) for x in xs]))
+    # the CPG's groups then read and write blocks of consecutive rows
+    from bolero_data import graphs_dir
+
+    src = GroupedCode(group_slots(build_plan(bagel.load_graph(graphs_dir() / "easy4_cpg.yml"))))
+    assert src.source.count(":1]") > 3 * src.source.count("_take(")
