@@ -33,6 +33,7 @@ __all__ = [
     "FitnessMin",
     "Genome",
     "edge_names",
+    "fixed_children",
     "genome_graph",
     "same_individual",
     "referenced_nodes",
@@ -211,11 +212,8 @@ class Genome:
         """
         found = self._cache.get("fixed_children")
         if found is None:
-            inner = {name.split("/", 1)[0] for name in self.declared_view().names
-                     if "/" in name.split("->", 1)[0]}
-            found = self._cache["fixed_children"] = frozenset(
-                n.name for n in self.graph.nodes if n.subgraph is not None
-                and n.name not in inner)
+            found = self._cache["fixed_children"] = fixed_children(
+                self.graph, self.declared_view().names)
         return found
 
     @property
@@ -371,6 +369,21 @@ def _copy_sharing_children(graph: Graph, shared: frozenset[str]) -> Graph:
     return Graph(nodes, [e.copy() for e in graph.edges],
                  {k: v.copy() for k, v in graph.parameters.items()},
                  _copy.deepcopy(graph.extra), graph.source)
+
+
+def fixed_children(graph: Graph, declared: list[str]) -> frozenset[str]:
+    """Names of the SUBGRAPH nodes with no declared parameter inside (SABRE never edits them).
+
+    Parameters
+    ----------
+    graph : bagel.Graph
+    declared : list of str
+        The names of the graph's declared parameters (``ParameterView(graph,
+        declared_only=True).names``).
+    """
+    inner = {name.split("/", 1)[0] for name in declared if "/" in name.split("->", 1)[0]}
+    return frozenset(n.name for n in graph.nodes if n.subgraph is not None
+                     and n.name not in inner)
 
 
 def genome_graph(genome: Genome) -> Graph:

@@ -31,7 +31,7 @@ from deap import tools
 
 from .config import config_from_dict, config_to_dict
 from .errors import CheckpointError, SabreConfigError, SabreError
-from .genome import FitnessMin, Genome, _copy_sharing_children, same_individual
+from .genome import FitnessMin, Genome, _copy_sharing_children, fixed_children, same_individual
 from .innovation import InnovationRegistry
 from .speciation import Species
 
@@ -332,10 +332,7 @@ def _fixed_children(graph: Any) -> frozenset[str]:
 
     if not any(n.subgraph is not None for n in graph.nodes):
         return frozenset()
-    inner = {name.split("/", 1)[0] for name in ParameterView(graph, declared_only=True).names
-             if "/" in name.split("->", 1)[0]}
-    return frozenset(n.name for n in graph.nodes if n.subgraph is not None
-                     and n.name not in inner)
+    return fixed_children(graph, ParameterView(graph, declared_only=True).names)
 
 
 def _write_values(graph: Any, text: str) -> bool:
