@@ -1,4 +1,4 @@
-"""The three searches of the locomotion benchmark, each under one evaluation budget.
+"""The searches of the locomotion benchmark, each under one evaluation budget.
 
 - ``sabre``: SABRE from the default EASY4 graph (structure and parameters).
 - ``sabre_fixed``: SABRE with ``fixed_structure: true`` (parameters only).
@@ -6,6 +6,9 @@
   [0, 1] by its declared bounds, started at the default values with step size
   ``sigma`` (the same fraction of each range as SABRE's ``sigma_init``); its first
   evaluation is the default graph, as SABRE's first individual is.
+- any optimizer registered in ``bolero.components`` (``optimizer:<name>``, e.g.
+  ``optimizer:xnes_optimizer``) on the same scaled parameters, asked and told one
+  sample at a time through the BOLeRo interface.
 
 Every method evaluates whole generations on one in-process
 :class:`locomotion_env.LocomotionTask` (threaded
@@ -15,6 +18,7 @@ evaluation in order with the wall time at the end of its batch.
 
 from __future__ import annotations
 
+import inspect
 import math
 import time
 from dataclasses import dataclass, field
@@ -206,14 +210,44 @@ def _run_cmaes(trace: Trace, graph: Any, task: Any, budget: int, population: int
         generation += 1
 
 
+def _run_registered(trace: Trace, graph: Any, task: Any, budget: int, name: str,
+                    options: dict[str, Any], t0: float) -> None:
+    """A registered BOLeRo optimizer, one sample per ask/tell, on parameters scaled to [0, 1]."""
+    from bagel import ParameterView
+    from bolero_core.registry import lookup
+    from sabre import evaluation_seed
+
+    view = ParameterView(graph, declared_only=True)
+    lo, hi = view.lower, view.upper
+    if not (np.all(np.isfinite(lo)) and np.all(np.isfinite(hi))):
+        raise ValueError(f"{name} needs finite declared bounds for every parameter")
+    span = hi - lo
+    x0 = (view.get() - lo) / span
+    factory = lookup(name)
+    if "random_state" in inspect.signature(factory).parameters:
+        options = {"random_state": np.random.default_rng(trace.seed), **options}
+    opt = factory(initial_params=x0, **options)
+    opt.init(len(x0))
+    x = np.empty(len(x0))
+    while len(trace.fitness) < budget:
+        opt.get_next_parameters(x)
+        g = graph.copy()
+        ParameterView(g, declared_only=True).set(lo + np.clip(x, 0.0, 1.0) * span)
+        n = len(trace.fitness)
+        results = task.evaluate_batch([g], [evaluation_seed(trace.seed, n, 0)])
+        trace.add([g], results, t0)
+        opt.set_evaluation_feedback(np.array([-results[0].fitness]))  # BOLeRo maximises
+
+
 def run_method(method: str, seed: int, graph: Any, task: Any, budget: int, population: int,
                sigma: float | None = None,
-               sabre_overrides: dict[str, Any] | None = None) -> Trace:
+               sabre_overrides: dict[str, Any] | None = None,
+               optimizer_options: dict[str, Any] | None = None) -> Trace:
     """Run one search for ``budget`` evaluations and return its :class:`Trace`.
 
     Parameters
     ----------
-    method : {"sabre", "sabre_fixed", "cmaes"}
+    method : {"sabre", "sabre_fixed", "cmaes"} or "optimizer:<registered name>"
     seed : int
         Seeds the search and its evaluation seeds.
     graph : bagel.Graph
@@ -230,7 +264,14 @@ def run_method(method: str, seed: int, graph: Any, task: Any, budget: int, popul
         ``sigma_init`` for both.
     sabre_overrides : dict, optional
         Dotted SABRE configuration keys and values (see :func:`sabre_config`).
+    optimizer_options : dict, optional
+        Constructor arguments of a registered optimizer (besides ``initial_params``).
     """
+    if method.startswith("optimizer:"):
+        trace = Trace(method, int(seed))
+        _run_registered(trace, graph, task, budget, method.partition(":")[2],
+                        dict(optimizer_options or {}), time.perf_counter())
+        return trace
     if method not in METHODS:
         raise ValueError(f"unknown method {method!r}; use one of {', '.join(METHODS)}")
     trace = Trace(method, int(seed))

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import typer
 
-from . import env, evolve, graph, graph_cpg, graph_export, plot_cpg, plot_run, run
+from . import bench, env, evolve, graph, graph_cpg, graph_export, plot_cpg, plot_run, run
 
 __all__ = ["app"]
 
@@ -35,6 +35,7 @@ app.command("replay")(env.replay_cmd)
 app.command("evolve")(evolve.evolve_cmd)
 app.command("report")(evolve.report_cmd)
 app.command("run")(run.run_cmd)
+app.command("bench")(bench.bench_cmd)
 
 graph_app = typer.Typer(help="Work with BAGEL graph files.", no_args_is_help=True)
 graph_app.command("validate")(graph.validate_cmd)
