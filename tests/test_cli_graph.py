@@ -114,7 +114,7 @@ def test_loop_order_examples_compute_what_their_comments_say():
 # ------------------------------------------------------------------------------ run
 def test_run_json_is_exact(cli):
     code, out, err = cli("graph", "run", ACC, "--steps", "4", "--input", "x=1",
-                             "--json")
+                         "--json")
     assert code == 0
     assert out == '{"outputs": ["sum"], "values": [[1.0], [2.0], [3.0], [4.0]]}\n'
     assert err == ""
@@ -122,7 +122,7 @@ def test_run_json_is_exact(cli):
 
 def test_run_json_keeps_full_precision(cli):
     code, out, _ = cli("graph", "run", SINE, "-n", "50", "-i", "amplitude=0.7",
-                           "--json")
+                       "--json")
     assert code == 0
     expected = bagel.load_graph(SINE).compile().run(np.full((50, 1), 0.7))
     data = json.loads(out)
@@ -148,7 +148,7 @@ def test_run_default_table_and_note_about_missing_inputs(cli):
 def test_run_interpreter_backend_agrees(cli):
     _, fast, _ = cli("graph", "run", LEGS, "-n", "30", "-i", "amplitude=2", "--json")
     _, slow, _ = cli("graph", "run", LEGS, "-n", "30", "-i", "amplitude=2", "--json",
-                         "--backend", "interpreter")
+                     "--backend", "interpreter")
     np.testing.assert_allclose(json.loads(fast)["values"], json.loads(slow)["values"], atol=1e-12)
 
 
@@ -182,7 +182,7 @@ def test_run_csv_with_constant_inputs(cli, tmp_path):
     csv_in = tmp_path / "in.csv"
     csv_in.write_text(" amplitude \n1\n")
     code, _, err = cli("graph", "run", SINE, "--input-csv", csv_in,
-                           "-i", "amplitude=2")
+                       "-i", "amplitude=2")
     assert code == 2
     assert_one_line_error(err, "'amplitude'", "both")
 
@@ -207,7 +207,7 @@ def test_run_csv_bad_value_names_line_and_column(cli, tmp_path):
 def test_run_writes_csv_and_plot(cli, tmp_path):
     csv_out, png = tmp_path / "out.csv", tmp_path / "out.png"
     code, out, err = cli("graph", "run", LEGS, "-n", "20", "-i", "amplitude=1",
-                             "--csv", csv_out, "--plot", png)
+                         "--csv", csv_out, "--plot", png)
     assert code == 0
     assert out == ""
     rows = csv_out.read_text().splitlines()

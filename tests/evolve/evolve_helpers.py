@@ -7,8 +7,6 @@ import shutil
 import tempfile
 from pathlib import Path
 
-import pytest
-
 from bolero_app.cli import main
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -44,15 +42,6 @@ def is_mp4(path: Path) -> bool:
     """True for an ISO media file (``ftyp`` box first) that is not tiny."""
     data = Path(path).read_bytes()
     return data[4:8] == b"ftyp" and len(data) > 2000
-
-
-def run_cli(capsys, *args) -> tuple[int, str, str]:
-    """Run ``bolero ARGS`` in process; return (exit status, stdout, stderr)."""
-    with pytest.raises(SystemExit) as info:
-        main([str(a) for a in args])
-    out = capsys.readouterr() if capsys is not None else None
-    code = info.value.code
-    return (0 if code is None else code), (out.out if out else ""), (out.err if out else "")
 
 
 def write_tiny_config(folder: Path) -> Path:

@@ -7,19 +7,18 @@ import logging
 import os
 import warnings
 
-from evolve_helpers import run_cli
 from rich.console import Console
 
 from bolero_app.cli.stderr_lines import one_line_stderr
 from bolero_data import graphs_dir
 
 
-def test_a_warning_is_one_line_without_a_source_line(capsys, tmp_path):
+def test_a_warning_is_one_line_without_a_source_line(cli, tmp_path):
     graph = tmp_path / "extra.yml"
     text = (graphs_dir() / "easy4_cpg.yml").read_text(encoding="utf-8")
     graph.write_text(text + "bogus_top_key: 1\n", encoding="utf-8")
     line = len(text.splitlines()) + 1
-    code, _, err = run_cli(capsys, "graph", "validate", graph)
+    code, _, err = cli("graph", "validate", graph)
     assert code == 0, err
     assert err.splitlines() == [f"warning: {graph}:{line}: unknown top-level key "
                                 "'bogus_top_key' kept"]

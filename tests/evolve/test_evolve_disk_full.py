@@ -20,7 +20,7 @@ import subprocess
 from pathlib import Path
 
 import pytest
-from evolve_helpers import run_cli, tiny_run, write_tiny_config
+from evolve_helpers import tiny_run, write_tiny_config
 
 from bolero_app.evolution.disk_full import _target
 
@@ -100,12 +100,12 @@ def small_disk(tmp_path, monkeypatch):
     disk.close()
 
 
-def test_a_full_disk_names_the_file_keeps_the_checkpoint_and_resumes_exactly(capsys, tmp_path,
+def test_a_full_disk_names_the_file_keeps_the_checkpoint_and_resumes_exactly(cli, tmp_path,
                                                                             small_disk):
     config = write_tiny_config(tmp_path)
     out = small_disk.root / "run"
-    code, _, err = run_cli(capsys, "evolve", "--config", config, "--max-generations", "2",
-                           "--workers", "1", "--out", out, "--quiet")
+    code, _, err = cli("evolve", "--config", config, "--max-generations", "2",
+                       "--workers", "1", "--out", out, "--quiet")
     assert code == 2, err
     line = err.strip().splitlines()[-1]
     assert line.startswith("error: ") and "No space left on device" in line, err
@@ -119,7 +119,7 @@ def test_a_full_disk_names_the_file_keeps_the_checkpoint_and_resumes_exactly(cap
     assert meta["status"] == "failed" and "No space left on device" in meta["stop_reason"]
 
     small_disk.free()
-    code, _, err = run_cli(capsys, "evolve", "--resume", out, "--workers", "1", "--quiet")
+    code, _, err = cli("evolve", "--resume", out, "--workers", "1", "--quiet")
     assert code == 0, err
     full = tiny_run()  # the same configuration, never interrupted
     for name in ("fitness_log.csv", "species.csv", "best.yml"):

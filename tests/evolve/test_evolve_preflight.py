@@ -7,7 +7,7 @@ import json
 import re
 
 import pytest
-from evolve_helpers import TINY_CONFIG, run_cli, tiny_run, write_tiny_config
+from evolve_helpers import TINY_CONFIG, tiny_run, write_tiny_config
 
 from bolero_app.evolution import EvolutionRun, load_evolve_config
 from bolero_app.evolution.preflight import SetupError, check_generation
@@ -48,11 +48,11 @@ CASES = ["malformed MJCF", "binary MJCF", "not a robot", "/etc/passwd", "malform
 
 
 @pytest.mark.parametrize("case", CASES)
-def test_a_broken_robot_fails_before_the_first_generation(capsys, tmp_path, case):
+def test_a_broken_robot_fails_before_the_first_generation(cli, tmp_path, case):
     environment, named = _bad_robot_cases(tmp_path)[case]
     out = tmp_path / "run"
-    code, stdout, err = run_cli(capsys, "evolve", "--config", _config(tmp_path, environment),
-                                "--workers", "1", "--out", out, "--quiet")
+    code, stdout, err = cli("evolve", "--config", _config(tmp_path, environment),
+                            "--workers", "1", "--out", out, "--quiet")
     assert code == 2, err
     lines = err.strip().splitlines()
     assert lines[-1].startswith("error: ") and named in lines[-1] and "Traceback" not in err
@@ -60,7 +60,7 @@ def test_a_broken_robot_fails_before_the_first_generation(capsys, tmp_path, case
     assert not out.exists()  # nothing to clean up, --out can be used again
 
 
-def test_graph_outputs_that_do_not_match_the_joints_fail_before_the_first_generation(capsys,
+def test_graph_outputs_that_do_not_match_the_joints_fail_before_the_first_generation(cli,
                                                                                       tmp_path):
     text = (graphs_dir() / "easy4_cpg.yml").read_text(encoding="utf-8")
     renamed = re.sub(r"\bfl_hip_yaw\b", "fl_hip_yow", text)  # an OUTPUT no actuator has
@@ -68,25 +68,25 @@ def test_graph_outputs_that_do_not_match_the_joints_fail_before_the_first_genera
     graph = tmp_path / "renamed.yml"
     graph.write_text(renamed, encoding="utf-8")
     out = tmp_path / "run"
-    code, _, err = run_cli(capsys, "evolve", "--config",
-                           _config(tmp_path, search=f"  initial_graph: {graph}\n"),
-                           "--workers", "1", "--out", out, "--quiet")
+    code, _, err = cli("evolve", "--config",
+                       _config(tmp_path, search=f"  initial_graph: {graph}\n"),
+                       "--workers", "1", "--out", out, "--quiet")
     assert code == 2, err
     last = err.strip().splitlines()[-1]
     assert str(graph) in last and "'fl_hip_yow'" in last and "fl_hip_yaw" in last
     assert not out.exists()
 
 
-def test_resume_checks_the_robot_again(capsys, tmp_path):
+def test_resume_checks_the_robot_again(cli, tmp_path):
     robot = tmp_path / "robot.xml"
     robot.write_text((robots_dir() / "easy4" / "easy4.xml").read_text(encoding="utf-8"))
     config = _config(tmp_path, f"  RobotScene: {robot}\n")
     out = tmp_path / "run"
-    code, _, err = run_cli(capsys, "evolve", "--config", config, "--max-generations", "1",
-                           "--workers", "1", "--out", out, "--quiet")
+    code, _, err = cli("evolve", "--config", config, "--max-generations", "1",
+                       "--workers", "1", "--out", out, "--quiet")
     assert code == 0, err
     robot.write_text("<mujoco><worldbody>\n")  # the robot file broke since
-    code, _, err = run_cli(capsys, "evolve", "--resume", out, "--workers", "1", "--quiet")
+    code, _, err = cli("evolve", "--resume", out, "--workers", "1", "--quiet")
     assert code == 2 and str(robot) in err.strip().splitlines()[-1], err
 
 
@@ -135,28 +135,28 @@ def test_timeout_goes_from_config_and_command_line_to_the_evaluator(capsys, tmp_
         load_evolve_config(bad)
 
 
-def test_the_timeout_may_change_when_a_run_is_resumed(capsys, tmp_path):
+def test_the_timeout_may_change_when_a_run_is_resumed(cli, tmp_path):
     import shutil
 
     run = tmp_path / "run"
     shutil.copytree(tiny_run(), run)
     config = run / "config.yml"
     config.write_text(config.read_text().replace("Timeout: 300.0", "Timeout: 30.0"))
-    code, _, err = run_cli(capsys, "evolve", "--resume", run, "--workers", "1", "--quiet")
+    code, _, err = cli("evolve", "--resume", run, "--workers", "1", "--quiet")
     assert code == 0, err
     assert load_evolve_config(config).timeout == 30.0
-    code, _, err = run_cli(capsys, "evolve", "--resume", run, "--timeout", "0", "--quiet")
+    code, _, err = cli("evolve", "--resume", run, "--timeout", "0", "--quiet")
     assert code == 0, err
     assert load_evolve_config(config).timeout is None
 
 
 @pytest.mark.slow  # four worker restarts
-def test_every_evaluation_timing_out_stops_the_run_with_exit_2(capsys, tmp_path):
+def test_every_evaluation_timing_out_stops_the_run_with_exit_2(cli, tmp_path):
     config = tmp_path / "two.yml"
     config.write_text(TINY_CONFIG.replace("population_size: 6", "population_size: 2"))
     out = tmp_path / "run"
-    code, _, err = run_cli(capsys, "evolve", "--config", config, "--workers", "2",
-                           "--timeout", "0.001", "--out", out, "--quiet")
+    code, _, err = cli("evolve", "--config", config, "--workers", "2",
+                       "--timeout", "0.001", "--out", out, "--quiet")
     assert code == 2, err
     last = err.strip().splitlines()[-1]
     assert "every evaluation of generation 0 failed (2 of 2)" in last

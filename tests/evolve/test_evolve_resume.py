@@ -15,7 +15,7 @@ import warnings
 from pathlib import Path
 
 import pytest
-from evolve_helpers import run_cli, tiny_run, write_tiny_config
+from evolve_helpers import tiny_run, write_tiny_config
 
 from bolero_app.evolution import EvolutionRun, RunLayout, load_evolve_config
 from bolero_app.evolution.layout import RunWarning
@@ -55,15 +55,15 @@ def _copy_of_tiny_run(tmp_path: Path) -> Path:
     return folder
 
 
-def _resume(capsys, folder: Path, *extra) -> tuple[int, str]:
+def _resume(cli, folder: Path, *extra) -> tuple[int, str]:
     with warnings.catch_warnings():
         warnings.simplefilter("error", RunWarning)  # none expected
-        code, _, err = run_cli(capsys, "evolve", "--resume", folder, "--workers", "1", "--quiet",
-                               *extra)
+        code, _, err = cli("evolve", "--resume", folder, "--workers", "1", "--quiet",
+                           *extra)
     return code, err
 
 
-def test_a_run_killed_in_generation_0_resumes_from_its_first_checkpoint(capsys, tmp_path):
+def test_a_run_killed_in_generation_0_resumes_from_its_first_checkpoint(cli, tmp_path):
     cfg = load_evolve_config(write_tiny_config(tmp_path)).with_overrides(max_generations=2)
     folder = tmp_path / "killed"
     run = EvolutionRun.create(cfg, folder, workers=1, evaluator=KilledEvaluator())
@@ -71,12 +71,12 @@ def test_a_run_killed_in_generation_0_resumes_from_its_first_checkpoint(capsys, 
         run.run()
     layout = RunLayout(folder)
     assert [p.name for p in layout.checkpoint_files()] == ["gen_0000.zip"]
-    code, err = _resume(capsys, folder)
+    code, err = _resume(cli, folder)
     assert code == 0, err
     _same_results(folder)
 
 
-def test_kill_9_of_the_whole_process_group_then_resume_is_bit_identical(capsys, tmp_path):
+def test_kill_9_of_the_whole_process_group_then_resume_is_bit_identical(cli, tmp_path):
     config = write_tiny_config(tmp_path)
     folder = tmp_path / "killed"
     proc = subprocess.Popen(
@@ -93,7 +93,7 @@ def test_kill_9_of_the_whole_process_group_then_resume_is_bit_identical(capsys, 
     proc.stderr.close()
     assert proc.returncode == -signal.SIGKILL
     assert not RunLayout(folder).checkpoint(2).is_file()
-    code, err = _resume(capsys, folder)
+    code, err = _resume(cli, folder)
     assert code == 0, err
     _same_results(folder)
 
@@ -122,25 +122,25 @@ def test_a_truncated_newest_checkpoint_falls_back_to_the_one_before(tmp_path):
     _same_results(folder)
 
 
-def test_leftover_temporary_files_are_cleaned_up(capsys, tmp_path):
+def test_leftover_temporary_files_are_cleaned_up(cli, tmp_path):
     folder = _copy_of_tiny_run(tmp_path)
     layout = RunLayout(folder)
     leftovers = [layout.checkpoints / ".gen_0003.zip.k2j3h4.tmp", folder / ".fitness_log.csv.tmp",
                  layout.best_dir / "gen_0002.yml.tmp"]
     for path in leftovers:
         path.write_bytes(b"half a file")
-    code, err = _resume(capsys, folder)
+    code, err = _resume(cli, folder)
     assert code == 0, err
     assert not any(path.exists() for path in leftovers)
     _same_results(folder)
 
 
-def test_an_edited_configuration_is_refused(capsys, tmp_path):
+def test_an_edited_configuration_is_refused(cli, tmp_path):
     folder = _copy_of_tiny_run(tmp_path)
     config = folder / "config.yml"
     text = config.read_text()
     config.write_text(text.replace("MaxTime: 2000", "MaxTime: 1500"))
-    code, err = _resume(capsys, folder)
+    code, err = _resume(cli, folder)
     line = next(i for i, t in enumerate(config.read_text().splitlines(), 1) if "MaxTime" in t)
     assert code == 2 and len(err.strip().splitlines()) == 1, err
     assert f"{config}:{line}: Environment.MaxTime was 2000.0 when the run started and is now " \
@@ -148,32 +148,32 @@ def test_an_edited_configuration_is_refused(capsys, tmp_path):
     assert "Traceback" not in err
     # the budget may change: a third generation
     config.write_text(text.replace("max_generations: 2", "max_generations: 3"))
-    code, err = _resume(capsys, folder)
+    code, err = _resume(cli, folder)
     assert code == 0, err
     assert RunLayout(folder).checkpoint(3).is_file()
 
 
-def test_a_checkpoint_of_wrong_content_is_one_line_and_exit_2(capsys, tmp_path):
+def test_a_checkpoint_of_wrong_content_is_one_line_and_exit_2(cli, tmp_path):
     folder = _copy_of_tiny_run(tmp_path)
     newest = RunLayout(folder).checkpoint(2)
     state, graphs = read_checkpoint(newest)
     del state["config"]
     write_checkpoint(newest, {k: v for k, v in state.items() if k not in ("format", "version")},
                      graphs)
-    code, err = _resume(capsys, folder)
+    code, err = _resume(cli, folder)
     assert code == 2 and len(err.strip().splitlines()) == 1, err
     assert f"{newest}: key 'config': missing" in " ".join(err.split())
     with pytest.raises(CheckpointError):  # not skipped: it is not damaged, it is wrong
         EvolutionRun.resume(folder)
 
 
-def test_pickle_checkpoints_of_older_versions_are_refused(capsys, tmp_path):
+def test_pickle_checkpoints_of_older_versions_are_refused(cli, tmp_path):
     folder = _copy_of_tiny_run(tmp_path)
     for path in RunLayout(folder).checkpoint_files():
         path.unlink()
     old = folder / "checkpoints" / "gen_0002.pkl"
     old.write_bytes(pickle.dumps({"format": "sabre-checkpoint", "version": 1}))
-    code, err = _resume(capsys, folder)
+    code, err = _resume(cli, folder)
     assert code == 2 and "gen_0002.pkl: a pickle checkpoint" in " ".join(err.split()), err
     assert "unpickling can run code" in " ".join(err.split())
 

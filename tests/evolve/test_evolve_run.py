@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
-from evolve_helpers import run_cli, tiny_run, write_tiny_config
+from evolve_helpers import tiny_run, write_tiny_config
 
 import bagel
 from bolero_app.evolution import (
@@ -86,15 +86,15 @@ def test_best_graphs_load_and_the_flat_ones_compute_the_same():
     np.testing.assert_array_equal(a.run(x), b.run(x))
 
 
-def test_resume_continues_bit_identically(capsys, tmp_path):
+def test_resume_continues_bit_identically(cli, tmp_path):
     config = write_tiny_config(tmp_path)
     part = tmp_path / "part"
-    code, out, _ = run_cli(capsys, "evolve", "--config", config, "--max-generations", "1",
-                           "--workers", "1", "--out", part, "--quiet")
+    code, out, _ = cli("evolve", "--config", config, "--max-generations", "1",
+                       "--workers", "1", "--out", part, "--quiet")
     assert code == 0 and out.strip() == str(part)
     assert json.loads((part / "summary.json").read_text())["generations"] == 1
-    code, out, _ = run_cli(capsys, "evolve", "--resume", part, "--max-generations", "2",
-                           "--workers", "1", "--quiet")
+    code, out, _ = cli("evolve", "--resume", part, "--max-generations", "2",
+                       "--workers", "1", "--quiet")
     assert code == 0
     full = RunLayout(tiny_run())
     resumed = RunLayout(part)
@@ -152,17 +152,17 @@ def test_time_limit_stops_before_a_generation_that_does_not_fit(tmp_path):
     assert "time limit" in summary["stop_reason"]
 
 
-def test_errors_are_one_line(capsys, tmp_path):
+def test_errors_are_one_line(cli, tmp_path):
     config = write_tiny_config(tmp_path)
-    code, _, err = run_cli(capsys, "evolve", "--resume", tmp_path, "--seed", "3")
+    code, _, err = cli("evolve", "--resume", tmp_path, "--seed", "3")
     assert code == 2 and "cannot change a run that is resumed" in err
-    code, _, err = run_cli(capsys, "evolve", "--resume", tmp_path)
+    code, _, err = cli("evolve", "--resume", tmp_path)
     assert code == 2 and "not a results folder" in err and "Traceback" not in err
-    code, _, err = run_cli(capsys, "evolve", "--config", config, "--out", tmp_path, "--quiet")
+    code, _, err = cli("evolve", "--config", config, "--out", tmp_path, "--quiet")
     assert code == 2 and "exists and is not empty" in err
     bad = tmp_path / "bad.yml"
     bad.write_text("Environment:\n  type: locomotion_environment\n  MaxTimee: 3\n")
-    code, _, err = run_cli(capsys, "evolve", "--config", bad, "--out", tmp_path / "x")
+    code, _, err = cli("evolve", "--config", bad, "--out", tmp_path / "x")
     assert code == 2 and f"{bad}:3: unknown environment key 'MaxTimee'" in err
     assert len(err.strip().splitlines()) == 1
 
@@ -175,14 +175,14 @@ def test_default_configuration():
     assert over.sabre.max_evaluations == 7 and over.seed == 3 and over.time_limit is None
 
 
-def test_resume_after_a_crash_before_the_checkpoint_cuts_the_logs(capsys, tmp_path):
+def test_resume_after_a_crash_before_the_checkpoint_cuts_the_logs(cli, tmp_path):
     import shutil
 
     full = tiny_run()
     crashed = tmp_path / "crashed"
     shutil.copytree(full, crashed)
     (crashed / "checkpoints" / "gen_0002.zip").unlink()  # generation 1 logged, not checkpointed
-    code, _, err = run_cli(capsys, "evolve", "--resume", crashed, "--workers", "1", "--quiet")
+    code, _, err = cli("evolve", "--resume", crashed, "--workers", "1", "--quiet")
     assert code == 0, err
     assert (crashed / "fitness_log.csv").read_text() == (full / "fitness_log.csv").read_text()
     assert (crashed / "best.yml").read_bytes() == (full / "best.yml").read_bytes()
@@ -190,11 +190,11 @@ def test_resume_after_a_crash_before_the_checkpoint_cuts_the_logs(capsys, tmp_pa
         p.name for p in (full / "best").iterdir())
 
 
-def test_worker_processes_give_the_same_generation(capsys, tmp_path):
+def test_worker_processes_give_the_same_generation(cli, tmp_path):
     config = write_tiny_config(tmp_path)
     out = tmp_path / "pool"
-    code, _, err = run_cli(capsys, "evolve", "--config", config, "--max-generations", "1",
-                           "--workers", "2", "--out", out, "--quiet")
+    code, _, err = cli("evolve", "--config", config, "--max-generations", "1",
+                       "--workers", "2", "--out", out, "--quiet")
     assert code == 0, err
     serial = [r for r in _rows(RunLayout(tiny_run()).fitness_log) if r["generation"] == "0"]
     assert _rows(out / "fitness_log.csv") == serial

@@ -7,7 +7,7 @@ import re
 import shutil
 
 import pytest
-from evolve_helpers import EXAMPLES, run_cli
+from evolve_helpers import EXAMPLES
 
 from bolero_app.evolution import load_evolve_config
 
@@ -32,10 +32,10 @@ def examples(tmp_path):
 
 
 @pytest.mark.parametrize("name", ["learning_config.yml", "learning_config_cmaes.yml"])
-def test_bolero_run_on_the_example(capsys, examples, name):
+def test_bolero_run_on_the_example(cli, examples, name):
     _shrink(examples, name, 8)
     out = examples / "out"
-    code, _, err = run_cli(capsys, "run", examples / name, "--out", out, "--quiet")
+    code, _, err = cli("run", examples / name, "--out", out, "--quiet")
     assert code == 0, err
     with (out / "feedbacks.csv").open() as f:
         rows = list(csv.DictReader(f))

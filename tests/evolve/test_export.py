@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import yaml
-from evolve_helpers import run_cli, tiny_run
+from evolve_helpers import tiny_run
 
 import bagel
 from bolero_app.evolution.export import C_BAGEL_NODE_TYPES, ExportError, to_c_bagel
@@ -23,9 +23,9 @@ def _graph_path():
     return graphs_dir() / "easy4_cpg.yml"
 
 
-def test_export_writes_c_bagel_keys_only(capsys, tmp_path):
+def test_export_writes_c_bagel_keys_only(cli, tmp_path):
     out = tmp_path / "flat.yml"
-    code, _, err = run_cli(capsys, "graph", "export", "--c-bagel", _graph_path(), "-o", out)
+    code, _, err = cli("graph", "export", "--c-bagel", _graph_path(), "-o", out)
     assert code == 0, err
     data = yaml.safe_load(out.read_text())
     assert set(data) == {"nodes", "edges"}  # no parameters:, no descriptions
@@ -44,15 +44,15 @@ def test_export_writes_c_bagel_keys_only(capsys, tmp_path):
     np.testing.assert_array_equal(original.run(x), flat.run(x))
 
 
-def test_export_of_a_run_folder_takes_its_best(capsys, tmp_path):
+def test_export_of_a_run_folder_takes_its_best(cli, tmp_path):
     run = tiny_run()
     out = tmp_path / "best.yml"
-    code, _, err = run_cli(capsys, "graph", "export", "--c-bagel", run, "-o", out)
+    code, _, err = cli("graph", "export", "--c-bagel", run, "-o", out)
     assert code == 0, err
     assert out.read_text() == (run / "best_flat.yml").read_text()
 
 
-def test_extern_nodes_and_bad_arguments_are_refused(capsys, tmp_path):
+def test_extern_nodes_and_bad_arguments_are_refused(cli, tmp_path):
     graph = bagel.Graph()
     graph.add_node("INPUT", "x")
     node = graph.add_node("PIPE", "y")
@@ -60,8 +60,8 @@ def test_extern_nodes_and_bad_arguments_are_refused(capsys, tmp_path):
     node.extern_name = "python_thing"
     with pytest.raises(ExportError, match="python_thing"):
         to_c_bagel(graph)
-    code, _, err = run_cli(capsys, "graph", "export", _graph_path(), "-o", tmp_path / "a.yml")
+    code, _, err = cli("graph", "export", _graph_path(), "-o", tmp_path / "a.yml")
     assert code == 2 and "--c-bagel" in err
-    code, _, err = run_cli(capsys, "graph", "export", "--c-bagel", _graph_path(), "-o",
-                           tmp_path / "a.json")
+    code, _, err = cli("graph", "export", "--c-bagel", _graph_path(), "-o",
+                       tmp_path / "a.json")
     assert code == 2 and ".yml" in err

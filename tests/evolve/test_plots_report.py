@@ -6,7 +6,7 @@ import shutil
 import subprocess
 
 import pytest
-from evolve_helpers import is_mp4, is_png, run_cli, tiny_run
+from evolve_helpers import is_mp4, is_png, tiny_run
 
 from bolero_app.evolution.report import referenced_files
 
@@ -15,26 +15,26 @@ GRAPH = "easy4_cpg.yml"  # a shipped graph, found by name
 
 @pytest.mark.parametrize("command", ["learning-curve", "species", "gait", "joints", "body",
                                      "sideview"])
-def test_plot_of_a_run_writes_a_png(capsys, tmp_path, command):
+def test_plot_of_a_run_writes_a_png(cli, tmp_path, command):
     out = tmp_path / f"{command}.png"
-    code, _, err = run_cli(capsys, "plot", command, tiny_run(), "-o", out)
+    code, _, err = cli("plot", command, tiny_run(), "-o", out)
     assert code == 0, err
     assert is_png(out)
 
 
 @pytest.mark.parametrize("command", ["gait", "sideview"])
-def test_gait_plot_of_a_graph_file_as_svg(capsys, tmp_path, command):
+def test_gait_plot_of_a_graph_file_as_svg(cli, tmp_path, command):
     out = tmp_path / f"{command}.svg"
-    code, _, err = run_cli(capsys, "plot", command, GRAPH, "--seconds", "3", "-o", out)
+    code, _, err = cli("plot", command, GRAPH, "--seconds", "3", "-o", out)
     assert code == 0, err
     text = out.read_text()
     assert text.lstrip().startswith("<?xml") and "<svg" in text and len(text) > 5000
 
 
-def test_plot_errors_are_one_line(capsys, tmp_path):
-    code, _, err = run_cli(capsys, "plot", "gait", GRAPH, "-o", tmp_path / "x.jpg")
+def test_plot_errors_are_one_line(cli, tmp_path):
+    code, _, err = cli("plot", "gait", GRAPH, "-o", tmp_path / "x.jpg")
     assert code == 2 and "unknown image format" in err
-    code, _, err = run_cli(capsys, "plot", "learning-curve", tmp_path, "-o", tmp_path / "x.png")
+    code, _, err = cli("plot", "learning-curve", tmp_path, "-o", tmp_path / "x.png")
     assert code == 2 and "logbook.csv" in err
 
 
@@ -58,9 +58,9 @@ def _graph():
     return graphs_dir() / GRAPH
 
 
-def test_report_references_only_files_that_exist(capsys):
+def test_report_references_only_files_that_exist(cli):
     run = tiny_run()
-    code, out, err = run_cli(capsys, "report", run, "--seconds", "1")
+    code, out, err = cli("report", run, "--seconds", "1")
     assert code == 0, err
     index = run / "report" / "index.html"
     assert out.strip() == str(index)
@@ -208,16 +208,16 @@ def test_report_renders_in_headless_chromium(tmp_path, system_tool):
                 f"a blank box would give {blank:.1f})")
 
 
-def test_replay_and_eval_accept_a_run_folder(capsys, tmp_path):
+def test_replay_and_eval_accept_a_run_folder(cli, tmp_path):
     import json
 
     run = tiny_run()
     video = tmp_path / "best.mp4"
-    code, _, err = run_cli(capsys, "replay", run, "--video", video, "--seconds", "1",
-                           "--width", "160", "--height", "120")
+    code, _, err = cli("replay", run, "--video", video, "--seconds", "1",
+                       "--width", "160", "--height", "120")
     assert code == 0, err
     assert is_mp4(video)
-    code, out, err = run_cli(capsys, "eval", run, "--json")
+    code, out, err = cli("eval", run, "--json")
     assert code == 0, err
     summary = json.loads((run / "summary.json").read_text())
     assert json.loads(out)["fitness"] == summary["best_fitness"]  # in the run's environment
