@@ -10,7 +10,6 @@ import pytest
 
 import bagel
 import locomotion_env as le
-from bolero_app.cli import main
 from bolero_core.evaluation import EvaluationResult, InProcessEvaluator
 from locomotion_env.noisy_evaluation import (
     EpisodeNoise,
@@ -162,7 +161,7 @@ def test_sabre_gives_a_generation_common_random_numbers(noisy):
 
 
 @pytest.mark.slow
-def test_evolve_writes_per_episode_columns(tmp_path, capsys):
+def test_evolve_writes_per_episode_columns(tmp_path, cli):
     config = tmp_path / "noisy.yml"
     config.write_text(
         "BehaviorSearch:\n  type: sabre_behavior_search\n  population_size: 3\n"
@@ -171,10 +170,8 @@ def test_evolve_writes_per_episode_columns(tmp_path, capsys):
         "  EvaluationCountdown: 500\nController:\n  MaxEvaluations: 6\n"
         "Evolve:\n  TimeLimit: null\n", encoding="utf-8")
     out = tmp_path / "run"
-    with pytest.raises(SystemExit) as stop:
-        main(["evolve", "--config", str(config), "--out", str(out), "--workers", "1"])
-    assert stop.value.code == 0
-    capsys.readouterr()
+    result = cli("evolve", "--config", config, "--out", out, "--workers", "1")
+    assert result.code == 0, result.err
     with (out / "fitness_log.csv").open(newline="") as f:
         rows = list(csv.DictReader(f))
     assert len(rows) == 6
@@ -182,3 +179,18 @@ def test_evolve_writes_per_episode_columns(tmp_path, capsys):
         eps = sorted(float(row[f"ep{k}_fitness"]) for k in range(2))
         assert float(row["fitness"]) == pytest.approx(np.median(eps), rel=1e-9)
         assert "ep1_p_x" in row and "ep0_f_s" in row
+
+
+@pytest.mark.slow
+def test_a_worker_pool_gives_the_in_process_numbers(gait, two_s):
+    from bolero_core.parallel import make_evaluator
+
+    task = MultiEpisodeTask(two_s, 2, "mean", {"start_pose_noise": 0.05})
+    shifted = gait.copy()
+    params = bagel_params(gait)
+    params[0] += 1e-3
+    bagel.ParameterView(shifted).set(params)
+    candidates, seeds = [gait, shifted, gait, shifted], [generation_seed(2, 0)] * 4
+    with make_evaluator(task, workers=1) as serial, make_evaluator(task, workers=2) as pool:
+        a, b = serial.map(candidates, seeds), pool.map(candidates, seeds)
+    assert all(same(x, y) for x, y in zip(a, b, strict=True))
