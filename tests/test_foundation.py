@@ -6,7 +6,6 @@ import subprocess
 import sys
 from pathlib import Path
 
-import numpy as np
 import pytest
 
 from bolero_core import registry
@@ -37,9 +36,14 @@ def test_registry_rejects_double_registration_and_suggests_names():
 
 
 def test_registry_dotted_path():
-    assert registry.lookup("numpy.linalg.norm") is np.linalg.norm
+    from bolero_core.optimizer.cmaes import CMAESOptimizer
+
+    assert registry.lookup("bolero_core.optimizer.cmaes.CMAESOptimizer") is CMAESOptimizer
+    # only interface classes of allowed packages (docs/config.md, "What a config can import")
+    with pytest.raises(RegistryError, match="may import only from the packages"):
+        registry.lookup("numpy.linalg.norm")
     with pytest.raises(RegistryError, match="cannot import"):
-        registry.lookup("no_such_module_abc.Thing")
+        registry.lookup("bolero_core.no_such_module_abc.Thing")
 
 
 def test_in_process_evaluator_keeps_order():
