@@ -11,7 +11,6 @@ from scipy.stats import mannwhitneyu
 
 from bolero_app.bench import load_bench_config, run_bench
 from bolero_app.bench.cells import DONE, cell_folder, cells
-from bolero_app.cli import main
 from bolero_core.errors import ConfigError
 
 TINY = """\
@@ -90,13 +89,31 @@ def test_a_resumed_run_skips_finished_cells(suite):
     assert run_bench(config, out, workers=1)["ran"] == 0
 
 
-def test_bad_suite_is_one_line_naming_file_line_and_key(tmp_path, capsys):
+def test_bad_suite_is_one_line_naming_file_line_and_key(tmp_path, cli):
     bad = tmp_path / "bad.yml"
     bad.write_text(TINY.replace("kind: cmaes", "kind: cmaez"), encoding="utf-8")
     with pytest.raises(ConfigError, match=r"bad.yml:10: methods.cmaes.kind: 'cmaez'"):
         load_bench_config(bad)
-    with pytest.raises(SystemExit) as stop:
-        main(["bench", str(bad), "--out", str(tmp_path / "o")])
-    assert stop.value.code == 2
-    err = capsys.readouterr().err.strip().splitlines()
+    code, _, err = cli("bench", bad, "--out", tmp_path / "o")
+    assert code == 2
+    err = err.strip().splitlines()
     assert len(err) == 1 and "methods.cmaes.kind" in err[0] and "did you mean" in err[0]
+
+
+@pytest.mark.slow
+def test_cells_run_on_a_dask_cluster(tmp_path):
+    from distributed import LocalCluster
+
+    (tmp_path / "one.yml").write_text(TINY.replace("seeds: 2", "seeds: 1"), encoding="utf-8")
+    config = load_bench_config(tmp_path / "one.yml")
+    with LocalCluster(n_workers=1, threads_per_worker=2, processes=False,
+                      dashboard_address=None) as cluster:
+        result = run_bench(config, tmp_path / "out", dask=cluster.scheduler_address)
+    assert (result["ran"], result["skipped"]) == (2, 0)
+    local = run_bench(config, tmp_path / "local", workers=1)
+    for cell in cells(config):
+        a = json.loads((cell_folder(tmp_path / "out", cell) / "result.json").read_text())
+        b = json.loads((cell_folder(tmp_path / "local", cell) / "result.json").read_text())
+        assert a["best_fitness"] == b["best_fitness"]
+        assert a["rescored_fitness"] == b["rescored_fitness"]
+    assert local["ran"] == 2
