@@ -107,7 +107,7 @@ def test_cells_run_on_a_dask_cluster(tmp_path):
     (tmp_path / "one.yml").write_text(TINY.replace("seeds: 2", "seeds: 1"), encoding="utf-8")
     config = load_bench_config(tmp_path / "one.yml")
     with LocalCluster(n_workers=1, threads_per_worker=2, processes=False,
-                      dashboard_address=None) as cluster:
+                      dashboard_address=":0") as cluster:
         result = run_bench(config, tmp_path / "out", dask=cluster.scheduler_address)
     assert (result["ran"], result["skipped"]) == (2, 0)
     local = run_bench(config, tmp_path / "local", workers=1)
