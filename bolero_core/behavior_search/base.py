@@ -87,11 +87,15 @@ class ContextualBehaviorSearch(ABC):
 class PickleResultsMixin:
     """``write_results``/``get_behavior_from_results`` by pickling the whole search.
 
-    The file is written atomically (temporary file, then rename), so an interrupted
-    write never leaves a half-written result behind.
+    The file, ``<ClassName>.pickle`` as in BOLeRo (``BlackBoxSearch.pickle``), is
+    written atomically (temporary file, then rename), so an interrupted write never
+    leaves a half-written result behind.
     """
 
-    results_file = "behavior_search.pickle"
+    @property
+    def results_file(self) -> str:
+        """Name of the results file in the results folder."""
+        return f"{type(self).__name__}.pickle"
 
     def write_results(self, result_path: str | Path) -> None:
         import os

@@ -236,3 +236,11 @@ def test_messages_carry_bolero_key_phrases():
     env.set_inputs(np.array([10.0, np.deg2rad(45)]))
     with pytest.raises(ValueError, match="Could not intersect trajectory and surface"):
         env.step_action()
+
+
+def test_search_results_are_named_after_the_search(tmp_path):
+    search = BlackBoxSearch(ConstantBehavior(), NoOptimizer())
+    search.init(2, 2)
+    search.write_results(tmp_path)
+    assert [p.name for p in tmp_path.iterdir()] == ["BlackBoxSearch.pickle"]  # as BOLeRo
+    assert search.get_behavior_from_results(tmp_path).get_n_params() == 0

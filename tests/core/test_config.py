@@ -173,7 +173,7 @@ def test_bolero_run_writes_results(tmp_path, cli, monkeypatch):
     assert best.shape == (2,)
     resolved = yaml.safe_load((out / "config.yml").read_text())
     assert resolved["Controller"]["n_episodes"] == 60
-    assert (out / "behavior_search.pickle").exists()
+    assert (out / "JustOptimizer.pickle").exists()  # BOLeRo's name: the search's class
     # default folder: runs/<stem>-<timestamp> under the current folder
     monkeypatch.chdir(tmp_path)
     result = cli("run", config)
