@@ -171,18 +171,24 @@ def _run_sabre(trace: Trace, graph: Any, task: Any, budget: int, population: int
         search.tell(results)
 
 
+def _scaled(graph: Any, who: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Lower bounds, ranges and the start point in [0, 1] of the declared parameters."""
+    from bagel import ParameterView
+
+    view = ParameterView(graph, declared_only=True)
+    lo, hi = view.lower, view.upper
+    if not (np.all(np.isfinite(lo)) and np.all(np.isfinite(hi))):
+        raise ValueError(f"{who} needs finite declared bounds for every parameter")
+    return lo, hi - lo, (view.get() - lo) / (hi - lo)
+
+
 def _run_cmaes(trace: Trace, graph: Any, task: Any, budget: int, population: int,
                sigma0: float, t0: float) -> None:
     from bagel import ParameterView
     from bolero_core.optimizer import CMAESOptimizer
     from sabre import evaluation_seed
 
-    view = ParameterView(graph, declared_only=True)
-    lo, hi = view.lower, view.upper
-    if not (np.all(np.isfinite(lo)) and np.all(np.isfinite(hi))):
-        raise ValueError("CMA-ES needs finite declared bounds for every parameter")
-    span = hi - lo
-    x0 = (view.get() - lo) / span
+    lo, span, x0 = _scaled(graph, "CMA-ES")
     opt = CMAESOptimizer(initial_params=x0, variance=sigma0 ** 2,
                          bounds=np.tile([0.0, 1.0], (len(x0), 1)), maximize=False,
                          n_samples_per_update=population,
@@ -217,12 +223,7 @@ def _run_registered(trace: Trace, graph: Any, task: Any, budget: int, name: str,
     from bolero_core.registry import lookup
     from sabre import evaluation_seed
 
-    view = ParameterView(graph, declared_only=True)
-    lo, hi = view.lower, view.upper
-    if not (np.all(np.isfinite(lo)) and np.all(np.isfinite(hi))):
-        raise ValueError(f"{name} needs finite declared bounds for every parameter")
-    span = hi - lo
-    x0 = (view.get() - lo) / span
+    lo, span, x0 = _scaled(graph, name)
     factory = lookup(name)
     if "random_state" in inspect.signature(factory).parameters:
         options = {"random_state": np.random.default_rng(trace.seed), **options}

@@ -117,3 +117,17 @@ def test_cells_run_on_a_dask_cluster(tmp_path):
         assert a["best_fitness"] == b["best_fitness"]
         assert a["rescored_fitness"] == b["rescored_fitness"]
     assert local["ran"] == 2
+
+
+def test_a_registered_optimizer_is_a_method(tmp_path):
+    import bagel
+    from bolero_app.bench.methods import run_method
+    from bolero_data import graphs_dir
+    from locomotion_env import LocomotionTask
+
+    graph = bagel.load_graph(str(graphs_dir() / "easy4_cpg.yml"))
+    task = LocomotionTask({"MaxTime": 700, "EvaluationCountdown": 500}, nthread=0)
+    runs = [run_method("optimizer:xnes_optimizer", 4, graph, task, 3, 2,
+                       optimizer_options={"variance": 1e-4}) for _ in range(2)]
+    assert len(runs[0].fitness) == 3 and runs[0].fitness == runs[1].fitness  # seeded
+    assert len(set(runs[0].fitness)) == 3  # three different samples
