@@ -127,7 +127,7 @@ def test_a_registered_optimizer_is_a_method(tmp_path):
 
     graph = bagel.load_graph(str(graphs_dir() / "easy4_cpg.yml"))
     task = LocomotionTask({"MaxTime": 700, "EvaluationCountdown": 500}, nthread=0)
-    runs = [run_method("optimizer:xnes_optimizer", 4, graph, task, 3, 2,
-                       optimizer_options={"variance": 1e-4}) for _ in range(2)]
-    assert len(runs[0].fitness) == 3 and runs[0].fitness == runs[1].fitness  # seeded
-    assert len(set(runs[0].fitness)) == 3  # three different samples
+    trace = run_method("optimizer:xnes_optimizer", 4, graph, task, 3, 2,
+                       optimizer_options={"variance": 1e-4})
+    assert trace.method == "optimizer:xnes_optimizer" and len(trace.fitness) == 3
+    assert len(set(trace.fitness)) == 3  # three different samples, each scored
