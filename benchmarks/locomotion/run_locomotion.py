@@ -24,6 +24,10 @@ Full version (6 to 9 minutes per run on a quiet 2-core machine; docs/results.md)
 
 Runs are interleaved by seed (seed 0 of every method, then seed 1, ...) so that a
 change of machine load affects every method alike.
+
+``bolero bench benchmarks/locomotion/compare.yml`` runs these defaults as a resumable
+suite with rank tests and held-out re-scoring (docs/bench.md); the figures and the
+robustness check here remain this script's.
 """
 
 from __future__ import annotations
