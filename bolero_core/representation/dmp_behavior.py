@@ -58,11 +58,14 @@ class DMPBehavior(StateLayout, BlackBoxBehavior):
         Model file written by :meth:`save`; when given, the model (and any
         meta-parameters stored with it) are loaded in :meth:`init` and the
         other constructor arguments are ignored.
-    final_velocity : bool, optional (default: False)
-        Use the formulation with a goal velocity (Muelling et al. 2013, as
-        BOLeRo's C++ DMP), which supports the meta-parameter ``gd``. The
-        default is the Ijspeert et al. (2013) formulation, whose integration is
-        compiled in movement_primitives and about ten times faster.
+    final_velocity : bool or None, optional (default: None)
+        True: the formulation with a goal velocity (Muelling et al. 2013, as
+        BOLeRo's C++ DMP), which supports the meta-parameter ``gd``. False: the
+        Ijspeert et al. (2013) formulation, whose integration is compiled in
+        movement_primitives and about ten times faster. None: Ijspeert's, until
+        a non-zero goal velocity ``gd`` is set, as BOLeRo scripts do (before
+        ``init``, or while the weights are still all zero; a DMP whose weights
+        were learnt in one formulation does not switch).
     smooth_scaling : bool, optional (default: False)
         Avoid a jump of the acceleration when the goal changes (Ijspeert
         formulation only).
@@ -88,7 +91,7 @@ class DMPBehavior(StateLayout, BlackBoxBehavior):
         dt: float = 0.01,
         n_features: int = 50,
         configuration_file: str | Path | None = None,
-        final_velocity: bool = False,
+        final_velocity: bool | None = None,
         smooth_scaling: bool = False,
         alpha_y: float = 25.0,
         beta_y: float = 6.25,
@@ -98,7 +101,7 @@ class DMPBehavior(StateLayout, BlackBoxBehavior):
         self.dt = float(dt)
         self.n_features = int(n_features)
         self.configuration_file = configuration_file
-        self.final_velocity = bool(final_velocity)
+        self.final_velocity = None if final_velocity is None else bool(final_velocity)
         self.smooth_scaling = bool(smooth_scaling)
         self.alpha_y = alpha_y
         self.beta_y = beta_y
@@ -141,6 +144,7 @@ class DMPBehavior(StateLayout, BlackBoxBehavior):
             self.beta_y = model["ts_beta_z"]
             weights = np.asarray(model["ft_weights"], dtype=float)
             self.n_features = weights.shape[1]
+        self.final_velocity_ = self._wants_final_velocity()
         self.dmp_ = self._make_dmp()
         if model is not None:
             self._check_model_dims(weights)
@@ -152,9 +156,17 @@ class DMPBehavior(StateLayout, BlackBoxBehavior):
         self._configure()
         self.reset()
 
+    def _has_goal_velocity(self) -> bool:
+        return self.gd is not None and bool(np.any(np.asarray(self.gd) != 0))
+
+    def _wants_final_velocity(self) -> bool:
+        if self.final_velocity is not None:
+            return self.final_velocity
+        return self._has_goal_velocity()
+
     def _make_dmp(self):
         mp = import_movement_primitives("dmp")
-        if self.final_velocity:
+        if self.final_velocity_:
             return mp.DMPWithFinalVelocity(
                 self.n_task_dims, execution_time=self.execution_time, dt=self.dt,
                 n_weights_per_dim=self.n_features, int_dt=self.int_dt,
@@ -177,10 +189,14 @@ class DMPBehavior(StateLayout, BlackBoxBehavior):
         """Hand the meta-parameters to the movement primitive."""
         n = self.n_task_dims
         check_meta_vectors(self, ("x0", "g", "gd"), n)
-        if self.gd is not None and np.any(self.gd != 0) and not self.final_velocity:
-            raise BoleroError(
-                "a goal velocity 'gd' needs DMPBehavior(final_velocity=True)"
-            )
+        if self._has_goal_velocity() and not self.final_velocity_:
+            if self.final_velocity is False or np.any(self.dmp_.get_weights() != 0):
+                raise BoleroError(
+                    "a goal velocity 'gd' needs the final-velocity formulation: "
+                    "DMPBehavior(final_velocity=True), or set gd before learning the weights"
+                )
+            self.final_velocity_ = True  # nothing learnt yet: switch, as BOLeRo's DMP has gd
+            self.dmp_ = self._make_dmp()
         self.dmp_.configure(
             start_y=np.zeros(n) if self.x0 is None else self.x0.copy(),
             goal_y=np.zeros(n) if self.g is None else self.g.copy(),
@@ -272,7 +288,7 @@ class DMPBehavior(StateLayout, BlackBoxBehavior):
         """
         Y = one_demonstration(X, self.n_task_dims)
         T = np.linspace(0.0, self.execution_time, len(Y))
-        if self.final_velocity:
+        if self.final_velocity_:
             self.dmp_.imitate(T, Y, regularization_coefficient=alpha)
         else:
             self.dmp_.imitate(
@@ -282,7 +298,7 @@ class DMPBehavior(StateLayout, BlackBoxBehavior):
             self.x0 = Y[0].copy()
         if self.g is None:
             self.g = Y[-1].copy()
-        if self.gd is None and self.final_velocity:
+        if self.gd is None and self.final_velocity_:
             self.gd = np.array(self.dmp_.goal_yd, dtype=float)
         self._configure()
         self.reset()
@@ -309,7 +325,7 @@ class DMPBehavior(StateLayout, BlackBoxBehavior):
         ft = self.dmp_.forcing_term
         write_yaml(filename, {
             "name": "DMPBehavior",
-            "formulation": "final_velocity" if self.final_velocity else "ijspeert",
+            "formulation": "final_velocity" if self.final_velocity_ else "ijspeert",
             "smooth_scaling": self.smooth_scaling,
             "cs_alpha": ft.alpha_z,
             "cs_execution_time": self.execution_time,
@@ -354,7 +370,7 @@ class DMPBehavior(StateLayout, BlackBoxBehavior):
         values = [config["dmp_execution_time"], config["dmp_startPosition"],
                   config["dmp_endPosition"]]
         end_velocity = np.asarray(config.get("dmp_endVelocity", []), dtype=float)
-        if end_velocity.size and (self.final_velocity or np.any(end_velocity != 0)):
+        if end_velocity.size and (self.final_velocity_ or np.any(end_velocity != 0)):
             keys.append("gd")
             values.append(end_velocity)
         self.set_meta_parameters(keys, values)

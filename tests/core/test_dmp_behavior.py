@@ -74,10 +74,29 @@ def test_reaches_goal(final_velocity):
 
 
 def test_goal_velocity_needs_final_velocity_formulation():
-    beh = DMPBehavior()
+    beh = DMPBehavior(final_velocity=False)
     beh.init(3, 3)
     with pytest.raises(BoleroError, match="final_velocity=True"):
         beh.set_meta_parameters(["gd"], [np.ones(1)])
+    # by default a goal velocity chooses the final-velocity formulation (as BOLeRo's
+    # DMP has one), while nothing has been learnt in the other one
+    for before_init in (True, False):
+        beh = DMPBehavior()
+        if before_init:
+            beh.set_meta_parameters(["gd"], [np.ones(1)])
+        beh.init(3, 3)
+        assert type(beh.dmp_).__name__ == ("DMPWithFinalVelocity" if before_init else "DMP")
+        beh.set_meta_parameters(["gd"], [np.ones(1)])
+        assert type(beh.dmp_).__name__ == "DMPWithFinalVelocity"
+        _, states = run(beh, np.zeros(1))
+        assert_allclose(states[-1, :2], [0.0, 1.0], atol=0.01)
+    learnt = DMPBehavior(n_features=5)
+    learnt.init(3, 3)
+    learnt.set_params(np.ones(5))
+    with pytest.raises(BoleroError, match="before learning"):
+        learnt.set_meta_parameters(["gd"], [np.ones(1)])
+    learnt.set_meta_parameters(["gd"], [np.zeros(1)])  # no goal velocity: no switch
+    assert type(learnt.dmp_).__name__ == "DMP"
     beh = DMPBehavior(final_velocity=True)
     beh.init(3, 3)
     beh.set_meta_parameters(["gd"], [np.ones(1)])
