@@ -124,8 +124,9 @@ class _Gen(_NodeGen):
         self.scratch: dict[tuple[int, int], str] = {}  # (rows, k) -> shared scratch buffer
 
     def name(self, prefix: str) -> str:
+        # "g" keeps these apart from the per-node generator's names (c0, v1, ...)
         self.n_names += 1
-        return f"{prefix}{self.n_names}"
+        return f"g{prefix}{self.n_names}"
 
     def buffer(self, n: int, k: int, kind: str = "f") -> str:
         """Scratch buffer ``k`` of shape (n, batch) (bool for ``kind="b"``), shared by groups."""

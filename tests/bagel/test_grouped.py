@@ -209,3 +209,27 @@ def test_group_slots_renumbers_without_changing_a_number():
 
     src = GroupedCode(group_slots(build_plan(bagel.load_graph(graphs_dir() / "easy4_cpg.yml"))))
     assert src.source.count(":1]") > 3 * src.source.count("_take(")
+
+
+def test_group_constants_and_per_node_constants_keep_apart():
+    # two kernels grouped, one fed through a SIN: the group's constant ports and the
+    # per-node constants of the rest must get distinct names (a clash once gave a
+    # (2, batch) constant to a one-row operation)
+    from bolero_data import graphs_dir
+
+    kernel = bagel.load_graph(graphs_dir() / "lib" / "gaussian_kernel.yml")
+    g = bagel.Graph()
+    x = g.add_node("INPUT", "phase")
+    y = g.add_node("OUTPUT", "q")
+    s = g.add_node("SIN", "s")
+    g.add_edge(x.id, 0, s.id, 0)
+    for name, src, bias in (("k1", x, 0.38), ("k2", s, 0.93)):
+        k = g.add_node("SUBGRAPH", name, subgraph=kernel.copy(), subgraph_name="gaussian_kernel.yml")
+        for port, value in zip(k.inputs[1:], (0.5, bias, 0.15, 0.07), strict=True):
+            port.bias = value
+        g.add_edge(src.id, 0, k.id, 0)
+        g.add_edge(k.id, 0, y.id, 0)
+    batch = 50
+    xs = np.linspace(0.0, 1.0, 4 * batch).reshape(4, batch, 1)
+    np.testing.assert_array_equal(_bits(_run(g, batch, "per-node", xs)),
+                                  _bits(_run(g, batch, "grouped", xs)))
