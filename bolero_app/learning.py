@@ -24,6 +24,7 @@ import yaml
 
 from bolero_core.config import build_controller, load, resolved_config
 from bolero_core.controller import ContextualController
+from bolero_core.errors import ConfigError
 from bolero_core.registry import allow_package
 
 from .evolution.layout import unique_run_folder
@@ -78,6 +79,9 @@ def learn_from_config(config: str | Path, out_dir: str | Path | None = None, *,
     for package in allow_import:
         allow_package(package)
     loaded = load(config)
+    if "BehaviorSearch" not in loaded.data:  # an episode needs none, learning does
+        raise ConfigError(f"{loaded.location(())}section 'BehaviorSearch' is missing "
+                          "(bolero run learns with it)")
     options: dict[str, Any] = {}
     if workers is not None:
         from bolero_core.parallel import make_evaluator

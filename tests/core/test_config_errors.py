@@ -342,3 +342,9 @@ def test_a_config_path_under_an_unknown_home_folder(cli_error, tmp_path, command
     line = cli_error(*command, "~nosuchuser_x/learning.yml", "--out", tmp_path / "o")
     assert line == ("error: ~nosuchuser_x/learning.yml: cannot expand '~nosuchuser_x': no home "
                     "folder for user 'nosuchuser_x'")
+
+
+def test_bolero_run_without_a_behavior_search_is_one_line(run_error):
+    text = OBJECTIVE.split("BehaviorSearch:")[0] + "Controller:\n  MaxEvaluations: 4\n"
+    config, line = run_error(text)
+    assert line == f"error: {config}: section 'BehaviorSearch' is missing (bolero run learns with it)"
