@@ -34,6 +34,7 @@ from typing import Any
 from bagel.errors import did_you_mean
 from bagel.yamltext import YamlError, load_yaml_file
 from bolero_core.errors import ConfigError
+from locomotion_env.errors import LocomotionError
 
 from .methods import METHODS
 
@@ -98,6 +99,30 @@ def _int(value: Any, low: int) -> bool:
     return isinstance(value, int) and not isinstance(value, bool) and value >= low
 
 
+def _mapping(value: Any, key: str, allowed: tuple[str, ...] | None, source: Path,
+             lines: dict[tuple, int]) -> dict:
+    """``value`` as a mapping (null: empty) whose keys are among ``allowed``."""
+    value = {} if value is None else value
+    if not isinstance(value, dict):
+        _fail(source, lines, key, f"expected a mapping, got {type(value).__name__}")
+    for k in value:
+        if allowed is not None and k not in allowed:
+            _fail(source, lines, f"{key}.{k}", f"unknown key{did_you_mean(str(k), allowed)}; "
+                  f"known keys: {', '.join(allowed)}")
+    return value
+
+
+def _entries(data: dict, section: str, allowed: tuple[str, ...], source: Path,
+             lines: dict[tuple, int]):
+    """(name, dotted key, mapping) of each entry of a section of named entries."""
+    raw = data.get(section)
+    if not isinstance(raw, dict) or not raw:
+        _fail(source, lines, section, "expected a mapping of at least one entry")
+    for name, spec in raw.items():
+        key = f"{section}.{name}"
+        yield str(name), key, _mapping(spec, key, allowed, source, lines)
+
+
 def load_bench_config(path: str | Path) -> BenchConfig:
     """Read and check a benchmark configuration file.
 
@@ -133,15 +158,8 @@ def load_bench_config(path: str | Path) -> BenchConfig:
     if sigma is not None and not (isinstance(sigma, int | float) and 0 < sigma <= 1):
         _fail(source, lines, "sigma", f"expected a number in (0, 1], got {sigma!r}")
     problems = []
-    raw = data.get("problems")
-    if not isinstance(raw, dict) or not raw:
-        _fail(source, lines, "problems", "expected a mapping of at least one problem")
-    for name, spec in raw.items():
-        key = f"problems.{name}"
-        spec = spec or {}
-        extra = set(spec) - {"graph", "objective", "environment"}
-        if extra:
-            _fail(source, lines, f"{key}.{sorted(extra)[0]}", "unknown key")
+    for name, key, spec in _entries(data, "problems", ("graph", "objective", "environment"),
+                                    source, lines):
         graph = spec.get("graph", "easy4_cpg.yml")
         local = source.parent / str(graph)
         found = local if local.is_file() else find_graph(str(graph))
@@ -160,12 +178,7 @@ def load_bench_config(path: str | Path) -> BenchConfig:
             _fail(source, lines, f"{key}.environment", str(exc))
         problems.append(Problem(str(name), Path(found).resolve(), objective, dict(env)))
     methods = []
-    raw = data.get("methods")
-    if not isinstance(raw, dict) or not raw:
-        _fail(source, lines, "methods", "expected a mapping of at least one method")
-    for name, spec in raw.items():
-        key = f"methods.{name}"
-        spec = spec or {}
+    for name, key, spec in _entries(data, "methods", ("kind", "sabre", "options"), source, lines):
         kind = spec.get("kind", name)
         if kind not in METHODS and not str(kind).startswith("optimizer:"):
             _fail(source, lines, f"{key}.kind", f"{kind!r} is not one of {list(METHODS)} "
@@ -177,20 +190,31 @@ def load_bench_config(path: str | Path) -> BenchConfig:
                 lookup(kind.partition(":")[2])
             except RegistryError as exc:
                 _fail(source, lines, f"{key}.kind", str(exc))
-        extra = set(spec) - {"kind", "sabre", "options"}
-        if extra:
-            _fail(source, lines, f"{key}.{sorted(extra)[0]}", "unknown key")
-        methods.append(Method(str(name), str(kind), dict(spec.get("sabre") or {}),
-                              dict(spec.get("options") or {})))
-    held = data.get("held_out") or {}
-    extra = set(held) - {"episodes", "aggregate", "seed", "perturbations"}
-    if extra:
-        _fail(source, lines, f"held_out.{sorted(extra)[0]}", "unknown key")
-    held_out = HeldOut(int(held.get("episodes", 5)), str(held.get("aggregate", "median")),
-                       int(held.get("seed", 1000003)),
-                       dict(held.get("perturbations", {"start_pose_noise": 0.05})))
-    if held_out.episodes < 1 or held_out.aggregate not in ("mean", "median"):
-        _fail(source, lines, "held_out", "episodes must be >= 1 and aggregate mean or median")
+        methods.append(Method(name, str(kind),
+                              _mapping(spec.get("sabre"), f"{key}.sabre", None, source, lines),
+                              _mapping(spec.get("options"), f"{key}.options", None, source,
+                                       lines)))
+    held = _mapping(data.get("held_out"), "held_out", ("episodes", "aggregate", "seed",
+                                                       "perturbations"), source, lines)
+    default = HeldOut()
+    held_out = HeldOut(held.get("episodes", default.episodes),
+                       held.get("aggregate", default.aggregate), held.get("seed", default.seed),
+                       held.get("perturbations", default.perturbations))
+    if not _int(held_out.episodes, 1):
+        _fail(source, lines, "held_out.episodes", f"expected an integer >= 1, got "
+              f"{held_out.episodes!r}")
+    if held_out.aggregate not in ("mean", "median"):
+        _fail(source, lines, "held_out.aggregate", f"{held_out.aggregate!r} is not one of "
+              "['mean', 'median']")
+    if not _int(held_out.seed, 0):
+        _fail(source, lines, "held_out.seed", f"expected an integer >= 0, got {held_out.seed!r}")
+    try:
+        from locomotion_env.noisy_evaluation import EpisodeNoise
+
+        EpisodeNoise.from_mapping(_mapping(held_out.perturbations, "held_out.perturbations",
+                                           None, source, lines))
+    except (TypeError, ValueError, LocomotionError) as exc:
+        _fail(source, lines, "held_out.perturbations", str(exc))
     return BenchConfig(tuple(problems), tuple(methods), tuple(int(s) for s in seeds),
                        int(budget), int(population), None if sigma is None else float(sigma),
                        held_out, source)

@@ -131,3 +131,21 @@ def test_a_registered_optimizer_is_a_method(tmp_path):
                        optimizer_options={"variance": 1e-4})
     assert trace.method == "optimizer:xnes_optimizer" and len(trace.fitness) == 3
     assert len(set(trace.fitness)) == 3  # three different samples, each scored
+
+
+@pytest.mark.parametrize(("old", "new", "where"), [
+    ("  fixed: {kind: sabre_fixed}", "  fixed: 3", "methods.fixed: expected a mapping"),
+    ("  fixed: {kind: sabre_fixed}", "  fixed: {kind: sabre_fixed, sabre: 1}",
+     "methods.fixed.sabre: expected a mapping"),
+    ("  episodes: 2", "  episodes: two", "held_out.episodes: expected an integer"),
+    ("  episodes: 2", "  episods: 2", "held_out.episods: unknown key (did you mean 'episodes'"),
+    ("{start_pose_noise: 0.05}", "{jitter: 1}", "held_out.perturbations: unknown perturbation"),
+    ("budget: 4", "budget: 0", "budget: expected an integer >= 1"),
+    ("graph: easy4_cpg.yml", "graph: nosuch.yml", "problems.short.graph: no graph file"),
+])
+def test_bad_values_are_errors_at_their_key(tmp_path, old, new, where):
+    bad = tmp_path / "bad.yml"
+    bad.write_text(TINY.replace(old, new), encoding="utf-8")
+    with pytest.raises(ConfigError) as err:
+        load_bench_config(bad)
+    assert str(err.value).startswith(f"{bad}:") and where in str(err.value)
