@@ -266,6 +266,9 @@ class DaskEvaluator(Evaluator):
                 self._cluster = LocalCluster(
                     n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
                     dashboard_address=None, silence_logs=logging.ERROR,
+                    # no dashboard; the scheduler's HTTP server (health checks) on a free
+                    # loopback port, not 8787, which another cluster may hold (a warning)
+                    scheduler_kwargs={"dashboard": False, "dashboard_address": "127.0.0.1:0"},
                 )
                 return Client(self._cluster)
         try:
