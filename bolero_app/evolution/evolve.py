@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import json
 import math
+import signal
 import sys
 import time
 import warnings
@@ -260,9 +261,11 @@ class EvolutionRun:
         except RunError as exc:  # a broken setup or a full disk: metadata.json says why
             self.stop_reason = str(exc)
             raise
-        except KeyboardInterrupt:
+        except KeyboardInterrupt as exc:  # signals.Aborted says which signal it was
             status = "aborted"
-            self.stop_reason = "aborted (second Ctrl-C) during a generation; resume from the last checkpoint"
+            what = "SIGTERM" if getattr(exc, "signum", None) == signal.SIGTERM else "Ctrl-C"
+            self.stop_reason = (f"aborted (a second {what}) during a generation; resume from the "
+                                "last checkpoint")
             raise
         finally:
             if own_evaluator:

@@ -16,6 +16,7 @@ from typing import Any
 from .evolve import EvolutionRun, StopFlag, default_run_folder, sigint_stops
 from .evolve_config import load_evolve_config
 from .progress import LineProgress, LiveProgress, format_duration
+from .signals import Aborted
 
 __all__ = ["SessionResult", "evolve_session", "final_message"]
 
@@ -93,12 +94,17 @@ def evolve_session(console: Any, *, config: str | Path | None = None,
             display.set_note(f"[yellow]{flag.reason}: stopping after this generation's "
                              "checkpoint (a second Ctrl-C or SIGTERM aborts)[/yellow]")
 
-    with sigint_stops(flag, on_signal):
-        if display is None:
-            summary = run.run(stop=flag)
-        else:
-            with display:
-                summary = run.run(progress=display, stop=flag)
+    try:
+        with sigint_stops(flag, on_signal):
+            if display is None:
+                summary = run.run(stop=flag)
+            else:
+                with display:
+                    summary = run.run(progress=display, stop=flag)
+    except Aborted as exc:  # the second signal: typer would make any KeyboardInterrupt 130
+        console.print(f"[yellow]{run.stop_reason}[/yellow]; continue with: bolero evolve "
+                      f"--resume {run.layout.root}", highlight=False, soft_wrap=True)
+        return SessionResult(run.layout.root, 128 + exc.signum)
     if not quiet:
         console.print(final_message(run, summary), highlight=False, soft_wrap=True)
         if flag:

@@ -177,6 +177,7 @@ def test_ctrl_c_to_the_group_stops_a_dask_run_after_the_checkpoint(tmp_path):
     _stopped_after_a_checkpoint(run, code, 130, "interrupted (Ctrl-C)")
     assert f"continue with: bolero evolve --resume {run.out}" in err
     _clean(err)
+    assert "warning:" not in err  # e.g. Dask's "Port 8787 is already in use"
 
 
 @pytest.mark.slow
@@ -197,3 +198,22 @@ def test_a_run_started_with_ctrl_c_ignored_keeps_running(tmp_path):
     code, _, err = run.finish()
     assert code == 0, err
     assert run.metadata()["status"] == "finished" and run.generations_logged() == 3
+
+
+@pytest.mark.slow
+def test_a_second_sigterm_aborts_and_the_last_checkpoint_resumes(tmp_path, cli):
+    run = EvolveProcess(tmp_path, "--workers", "2")
+    run.wait_for_generation(1)
+    run.signal(signal.SIGTERM)
+    time.sleep(0.05)
+    run.signal(signal.SIGTERM)
+    code, _, err = run.finish()
+    assert code == 143
+    meta = run.metadata()
+    assert meta["status"] in ("aborted", "interrupted"), meta  # the first may end the run first
+    if meta["status"] == "aborted":
+        assert meta["stop_reason"].startswith("aborted (a second SIGTERM) during a generation")
+    _clean(err)
+    code, _, err = cli("evolve", "--resume", run.out, "--workers", "1",
+                           "--max-generations", str(run.generations_logged() + 1), "--quiet")
+    assert code == 0, err
