@@ -217,3 +217,73 @@ def test_a_second_sigterm_aborts_and_the_last_checkpoint_resumes(tmp_path, cli):
     code, _, err = cli("evolve", "--resume", run.out, "--workers", "1",
                            "--max-generations", str(run.generations_logged() + 1), "--quiet")
     assert code == 0, err
+
+
+# --- a worker killed in the middle of a run -------------------------------------------------
+
+
+def _children(pid: int) -> list[int]:
+    out = []
+    for entry in Path("/proc").iterdir():
+        if entry.name.isdigit():
+            try:
+                if int((entry / "stat").read_text().rsplit(")", 1)[1].split()[1]) == pid:
+                    out.append(int(entry.name))
+            except (OSError, ValueError):
+                pass
+    return out
+
+
+def _cmdline(pid: int) -> str:
+    try:
+        return (Path("/proc") / str(pid) / "cmdline").read_bytes().decode(errors="replace")
+    except OSError:
+        return ""
+
+
+def _workers(main: int) -> list[int]:
+    """Evaluation workers: the forkserver's children (pool) or the spawned children (Dask)."""
+    kids = _children(main)
+    servers = [k for k in kids if "forkserver" in _cmdline(k)]
+    if servers:
+        return [w for s in servers for w in _children(s)]
+    return [k for k in kids if "spawn_main" in _cmdline(k)]
+
+
+def _cpu_ticks(pid: int) -> int:
+    fields = (Path("/proc") / str(pid) / "stat").read_text().rsplit(")", 1)[1].split()
+    return int(fields[11]) + int(fields[12])
+
+
+def _kill_a_busy_worker(run: EvolveProcess) -> None:
+    """SIGKILL a worker while it evaluates (it used CPU in the last 0.1 s)."""
+    end = time.monotonic() + 60
+    while time.monotonic() < end:
+        for pid in _workers(run.process.pid):
+            try:
+                before = _cpu_ticks(pid)
+                time.sleep(0.1)
+                if _cpu_ticks(pid) - before >= 3:
+                    os.kill(pid, signal.SIGKILL)
+                    return
+            except (OSError, ValueError):
+                continue
+    raise AssertionError("no busy worker to kill")
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("backend", [["--workers", "2"], ["--dask", "local:2"]],
+                         ids=["pool", "dask"])
+def test_a_killed_worker_is_one_line_and_costs_no_results(tmp_path, backend):
+    run = EvolveProcess(tmp_path, *backend, "--max-generations", "6")
+    run.wait_for_generation(1)
+    _kill_a_busy_worker(run)
+    code, _, err = run.finish()
+    assert code == 0, err
+    _clean(err)
+    lost = [line for line in err.splitlines() if line.startswith("warning:")]
+    assert len(lost) == 1 and "no results are lost" in lost[0], err
+    assert run.metadata()["status"] == "finished" and run.generations_logged() == 6
+    failed = [line for line in (run.out / "fitness_log.csv").read_text().splitlines()[1:]
+              if line.split(",")[3] == "True"]
+    assert not failed  # every evaluation ran to the end
