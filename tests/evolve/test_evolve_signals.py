@@ -18,27 +18,17 @@ import time
 from pathlib import Path
 
 import pytest
+from evolve_helpers import TINY_CONFIG
 
 from bolero_app.evolution import StopFlag, sigint_stops
 from bolero_app.evolution.signals import Aborted
 
 #: Generations of a fraction of a second: 4 individuals, 0.4 s episodes, a budget that
 #: never ends the run by itself.
-FAST_CONFIG = """\
-BehaviorSearch:
-  type: sabre_behavior_search
-  population_size: 4
-  perturbation: {sigma_init: 0.02, indpb: 0.3}
-Environment:
-  type: locomotion_environment
-  MaxTime: 400
-  EvaluationCountdown: 100
-Controller:
-  MaxEvaluations: 100000
-Evolve:
-  TimeLimit: null
-  KeepCheckpoints: 2
-"""
+FAST_CONFIG = (TINY_CONFIG.replace("population_size: 6", "population_size: 4")
+               .replace("MaxTime: 2000", "MaxTime: 400")
+               .replace("EvaluationCountdown: 500", "EvaluationCountdown: 100")
+               .replace("MaxEvaluations: 100\n", "MaxEvaluations: 100000\n"))
 
 # Start the command with SIGINT as given (default or ignored) whatever this test process
 # got: under nohup or as a background job pytest itself starts with SIGINT ignored.
