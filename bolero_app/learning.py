@@ -79,15 +79,15 @@ def learn_from_config(config: str | Path, out_dir: str | Path | None = None, *,
     for package in allow_import:
         allow_package(package)
     loaded = load(config)
-    if "BehaviorSearch" not in loaded.data:  # an episode needs none, learning does
-        raise ConfigError(f"{loaded.location(())}section 'BehaviorSearch' is missing "
-                          "(bolero run learns with it)")
     options: dict[str, Any] = {}
     if workers is not None:
         from bolero_core.parallel import make_evaluator
 
         options["evaluator"] = partial(make_evaluator, workers=workers)
     controller = build_controller(loaded, **options)
+    if controller.behavior_search is None:  # an episode needs none, learning does
+        raise ConfigError(f"{loaded.location(())}section 'BehaviorSearch' is missing "
+                          "(bolero run learns with it)")
     out_dir = Path(out_dir) if out_dir is not None else default_output_dir(config)
     metadata = collect_metadata(getattr(controller, "seed", 0), workers=workers)
     best = [-np.inf]
