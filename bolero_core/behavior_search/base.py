@@ -7,6 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..errors import BoleroError
 from ..representation.base import Behavior, BehaviorTemplate
 
 __all__ = ["BehaviorSearch", "ContextualBehaviorSearch", "PickleResultsMixin"]
@@ -110,10 +111,13 @@ class PickleResultsMixin:
         os.replace(tmp, folder / self.results_file)
 
     def get_behavior_from_results(self, result_path: str | Path):
-        import pickle
+        from ..safe_pickle import load
 
-        with open(Path(result_path) / self.results_file, "rb") as f:
-            restored = pickle.load(f)
+        # a results folder may come from anyone: only our, numpy's and pycma's classes
+        restored = load(Path(result_path) / self.results_file)
+        if not isinstance(restored, type(self)):
+            raise BoleroError(f"{Path(result_path) / self.results_file}: holds a "
+                              f"{type(restored).__name__}, not a {type(self).__name__}")
         self.__dict__.update(restored.__dict__)
         if hasattr(self, "get_best_behavior"):
             return self.get_best_behavior()
