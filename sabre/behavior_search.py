@@ -25,12 +25,13 @@ from bagel.yamltext import YamlError, expand_user
 from bolero_core.behavior_search.base import BehaviorSearch
 from bolero_core.evaluation import EvaluationResult
 from bolero_core.representation.base import Behavior
+from bolero_core.representation.graph_behavior import GraphBehavior
 
 from .algorithm import Sabre
 from .config import load_config
 from .errors import SabreConfigError, SabreError
 
-__all__ = ["SabreBehaviorSearch", "GraphPolicy", "default_config_path"]
+__all__ = ["SabreBehaviorSearch", "graph_policy", "GraphPolicy", "default_config_path"]
 
 #: The checkpoint in a results folder (JSON and BAGEL YAML in a ZIP archive, no pickle).
 CHECKPOINT_FILE = "sabre_checkpoint.zip"
@@ -42,69 +43,20 @@ def default_config_path() -> Path:
     return Path(__file__).resolve().parent / "default_sabre.yml"
 
 
-class GraphPolicy(Behavior):
-    """A graph as a behaviour; a graph without inputs ignores the observations.
-
-    Open-loop CPG controllers have no INPUT nodes, while an environment always
-    offers its observations; this adapter lets such a graph run in any
-    environment whose action size matches the graph's outputs.
+def graph_policy(graph: Any) -> GraphBehavior:
+    """A genome's graph as a behaviour: bolero_core's one graph adapter, every parameter
+    exposed, the observations ignored by a graph without inputs (an open-loop CPG).
 
     Parameters
     ----------
     graph : bagel.Graph
-        The controller (copied by the evaluator it compiles).
-
-    Attributes
-    ----------
-    graph : bagel.Graph
+        The controller (copied).
     """
+    return GraphBehavior(graph, parameters="all", ignore_inputs=not graph.input_names)
 
-    def __init__(self, graph: Any) -> None:
-        self.graph = graph
-        self._ev = None
-        self._inputs = np.zeros(len(graph.input_names))
-        self._outputs = np.zeros(len(graph.output_names))
 
-    def __getstate__(self) -> dict:
-        state = self.__dict__.copy()
-        state["_ev"] = None  # compiled code is rebuilt where the behaviour runs
-        return state
-
-    def _evaluator(self):
-        if self._ev is None:
-            self._ev = self.graph.compile()
-        return self._ev
-
-    def init(self, n_inputs: int, n_outputs: int) -> None:
-        """Check sizes: the graph's outputs must match; its inputs must match or be none."""
-        n_in, n_out = len(self.graph.input_names), len(self.graph.output_names)
-        if n_out != n_outputs or n_in not in (0, n_inputs):
-            raise SabreError(f"the graph has {n_in} inputs and {n_out} outputs, the "
-                             f"environment {n_inputs} observations and {n_outputs} actions")
-
-    def set_meta_parameters(self, keys: Sequence[str], meta_parameters: Sequence) -> None:
-        """Meta-parameters are not used by evolved graphs (a key is an error)."""
-        if len(keys):
-            raise SabreError(f"graph behaviours take no meta-parameters, got {list(keys)}")
-
-    def set_inputs(self, inputs: np.ndarray) -> None:
-        """Take the observation, shape (n_observations,) (ignored without graph inputs)."""
-        if len(self._inputs):
-            self._inputs[:] = np.asarray(inputs, dtype=float).reshape(-1)
-
-    def step(self) -> None:
-        """One graph step."""
-        self._outputs = np.asarray(self._evaluator().step(self._inputs), dtype=float)
-
-    def get_outputs(self, outputs: np.ndarray) -> None:
-        """Write the last step's outputs, shape (n_outputs,)."""
-        outputs[:] = self._outputs
-
-    def reset(self) -> None:
-        """Reset the graph's state before an episode."""
-        if self._ev is not None:
-            self._ev.reset()
-        self._outputs = np.zeros(len(self._outputs))
+#: Former name of :func:`graph_policy` (it was a second graph adapter).
+GraphPolicy = graph_policy
 
 
 class SabreBehaviorSearch(BehaviorSearch):
@@ -159,7 +111,7 @@ class SabreBehaviorSearch(BehaviorSearch):
         self.n_inputs, self.n_outputs = int(n_inputs), int(n_outputs)
         if self.sabre is None:
             self.sabre = Sabre(self.config, self._initial_graph)
-        GraphPolicy(self.sabre.template.graph).init(self.n_inputs, self.n_outputs)
+        graph_policy(self.sabre.template.graph).init(self.n_inputs, self.n_outputs)
 
     def _require(self) -> Sabre:
         if self.sabre is None:
@@ -172,8 +124,8 @@ class SabreBehaviorSearch(BehaviorSearch):
             self._results = []
             self._current = 0
 
-    def _behavior(self, genome: Any) -> GraphPolicy:
-        policy = GraphPolicy(genome.graph)
+    def _behavior(self, genome: Any) -> GraphBehavior:
+        policy = graph_policy(genome.graph)
         policy.init(self.n_inputs, self.n_outputs)
         return policy
 

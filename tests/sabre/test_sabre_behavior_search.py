@@ -10,7 +10,7 @@ import bagel
 from bolero_core import registry
 from bolero_core.config import build_controller
 from bolero_core.registry import lookup
-from sabre import SabreBehaviorSearch, SabreConfigError, SabreError
+from sabre import SabreBehaviorSearch, SabreConfigError
 from sabre.tasks import pattern_graph
 
 SABRE_YML = """\
@@ -92,7 +92,7 @@ def test_one_behaviour_at_a_time_and_results_round_trip(run_dir):
 
 def test_size_mismatch_and_bad_overrides_are_clear_errors(run_dir):
     search = SabreBehaviorSearch(ConfigFile="GaussConfig/Sabre.yml", config_dir=str(run_dir))
-    with pytest.raises(SabreError, match="1 inputs and 1 outputs.*3 observations and 2"):
+    with pytest.raises(bagel.BagelError, match="has 3 outputs and 2 inputs, the graph 1 inputs"):
         search.init(3, 2)
     with pytest.raises(SabreConfigError, match="did you mean 'population_size'"):
         SabreBehaviorSearch(ConfigFile="GaussConfig/Sabre.yml", config_dir=str(run_dir),
