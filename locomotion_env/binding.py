@@ -155,15 +155,15 @@ class GraphBinding(BoundController):
         outputs = list(graph.output_names)
         for name in inputs:
             if name not in obs_index:
-                raise ControllerError(f"{self.name}: input {name!r} matches no observation"
+                raise ControllerError(f"{self._where(name)}: input {name!r} matches no observation"
                                       f"{did_you_mean(name, obs_index)}")
         seen = set()
         for name in outputs:
             if name not in act_index:
-                raise ControllerError(f"{self.name}: output {name!r} names no actuator"
+                raise ControllerError(f"{self._where(name)}: output {name!r} names no actuator"
                                       f"{did_you_mean(name, act_index)}")
             if name in seen:
-                raise ControllerError(f"{self.name}: output {name!r} appears twice")
+                raise ControllerError(f"{self._where(name)}: output {name!r} appears twice")
             seen.add(name)
         self.in_idx = np.array([obs_index[n] for n in inputs], dtype=np.intp)
         self.out_idx = np.array([act_index[n] for n in outputs], dtype=np.intp)
@@ -177,6 +177,14 @@ class GraphBinding(BoundController):
             bagel.parameter_table(graph)
         else:
             self._ev = graph.compile()
+
+    def _where(self, node_name: str) -> str:
+        """``file:line`` of the graph node ``node_name`` where known, else the graph's name."""
+        try:
+            location = self.graph.node_by_name(node_name).location
+        except Exception:  # another graph type, or a name shared by several nodes
+            location = None
+        return f"{location}: node {node_name!r}" if location is not None else self.name
 
     @property
     def ev(self) -> Any:
@@ -253,7 +261,9 @@ def bind_controller(controller: Any, robot: RobotModel) -> BoundController:
     if isinstance(controller, str | Path):
         return GraphBinding(load_graph(controller), robot, str(controller))
     if is_graph(controller):
-        source = getattr(controller, "path", None) or getattr(controller, "name", None) or "(in memory)"
+        # the file a loaded graph came from, so that errors name it
+        source = (getattr(controller, "source", None) or getattr(controller, "path", None)
+                  or getattr(controller, "name", None) or "(in memory)")
         return GraphBinding(controller, robot, str(source))
     if isinstance(controller, OpenLoop):
         return OpenLoopBinding(controller, robot)

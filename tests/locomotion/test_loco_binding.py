@@ -72,3 +72,16 @@ def test_run_episode_is_the_former_name_of_simulate_episode(robot):
         from locomotion_env.evaluation import simulate_episode  # no warning
     assert simulate_episode is le.simulate_episode
     assert "run_episode" not in le.__all__
+
+
+def test_a_binding_error_names_the_graph_file_and_the_nodes_line(cli, tmp_path):
+    graph = tmp_path / "bad.yml"
+    graph.write_text("nodes:\n- {id: 1, type: INPUT, name: rolll}\n"
+                     "- {id: 2, type: OUTPUT, name: fl_knee}\nedges:\n"
+                     "- {fromNodeId: 1, fromNodeOutputIdx: 0, toNodeId: 2, toNodeInputIdx: 0,"
+                     " weight: 1.0}\n")
+    code, out, err = cli("eval", graph)
+    assert code == 2
+    assert (out + err).strip().splitlines() == [
+        f"error: {graph}:2: node 'rolll': input 'rolll' matches no observation "
+        "(did you mean 'roll'?)"]
