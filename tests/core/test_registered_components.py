@@ -17,7 +17,6 @@ import pytest
 from bolero_core import registry
 from bolero_core.behavior_search.base import BehaviorSearch, ContextualBehaviorSearch
 from bolero_core.environment.base import ContextualEnvironment, Environment
-from bolero_core.errors import RegistryError
 from bolero_core.optimizer.base import ContextualOptimizer, Optimizer
 from bolero_core.representation.base import Behavior, BlackBoxBehavior
 
@@ -76,9 +75,6 @@ SEED_NAMES = ("random_state", "seed")
 def build(name):
     """Construct ``name`` with its arguments and a fixed seed where it takes one."""
     factory = registry.lookup(name)  # a failed lookup fails the test
-    original = _first_name_of(name, factory)
-    if original != name:
-        pytest.skip(f"{name} is an alias of {original}, which is tested")
     kwargs = ARGUMENTS.get(name, dict)()
     try:
         params = inspect.signature(factory).parameters
@@ -90,16 +86,10 @@ def build(name):
     return factory(**kwargs)
 
 
-def _first_name_of(name, factory):
-    """The name under which the same component is tested (aliases are tested once)."""
-    target = ALIASES.get(name)
-    if target is not None:
-        try:
-            if registry.lookup(target) is factory:
-                return target
-        except RegistryError:
-            pass
-    return name
+@pytest.mark.parametrize("alias", sorted(ALIASES))
+def test_an_alias_names_the_same_component_as_its_target(alias):
+    # aliases are not run through the protocol twice: they must be the very same factory
+    assert registry.lookup(alias) is registry.lookup(ALIASES[alias])
 
 
 def run_optimizer(opt):
@@ -219,7 +209,7 @@ def same(a, b):
 
 @pytest.mark.parametrize("name", [
     pytest.param(n, marks=pytest.mark.xfail(reason=KNOWN_FAILURES[n], strict=False))
-    if n in KNOWN_FAILURES else n for n in registry.registered_names()])
+    if n in KNOWN_FAILURES else n for n in registry.registered_names() if n not in ALIASES])
 def test_registered_component(name, tmp_path):
     first = protocol(build(name), name, tmp_path / "a")
     second = protocol(build(name), name, tmp_path / "b")
