@@ -22,7 +22,7 @@ from .libm import batch_function, median_columns
 from .nodetypes import EPSILON, SIGMOID_SLOPE
 from .plan import OpPlan, Plan, PortPlan
 
-__all__ = ["BatchCode", "BatchProgram", "generate_batch_source"]
+__all__ = ["BatchCode", "BatchProgram", "factory_source", "generate_batch_source"]
 
 _UFUNCS = {
     "_mul": np.multiply, "_add": np.add, "_div": np.divide, "_less": np.less,
@@ -263,11 +263,21 @@ class _Gen:
 
 def generate_batch_source(plan: Plan) -> tuple[str, list[int]]:
     """Source of the factory ``_make(T, V, U, M, E, K, X)`` and the extern op indices."""
+    return factory_source(plan, _Gen)
+
+
+def factory_source(plan: Plan, generator: type, head: tuple[str, ...] = ()) -> tuple[str, list[int]]:
+    """The factory's source around the step that ``generator`` writes (the per-node one
+    here, the grouped one in :mod:`bagel.codegen_grouped`), and the extern op indices.
+
+    ``head`` lines open the factory; a generator's ``defs`` (its group buffers and
+    factories) follow the folded constants.
+    """
     ops = plan.live_ops()
-    g = _Gen(plan, ops)
+    g = generator(plan, ops)
     lines = g.body()
     slots = sorted({s for op in ops for s in op.outs} | {s for op in ops for s in op.reads()})
-    src = ["def _make(T, V, U, M, E, K, X):"]
+    src = ["def _make(T, V, U, M, E, K, X):"] + [f"    {line}" for line in head]
     src += [f"    p{i} = T[{i}]" for i in sorted(g.params_used)]
     src += [f"    v{s} = V[{s}]" for s in slots]
     src += [f"    {line}" for line in g.consts]
@@ -278,6 +288,7 @@ def generate_batch_source(plan: Plan) -> tuple[str, list[int]]:
     externs = [k for k, op in enumerate(ops) if op.kind == "EXTERN"]
     src += [f"    x{k} = X[{k}]" for k in externs]
     src += [f"    {line}" for line in g.folded]
+    src += [f"    {line}" for line in getattr(g, "defs", ())]
     src.append("    def step():")
     src.extend(f"        {line}" for line in lines or ["pass"])
     src.append("    return step")

@@ -29,7 +29,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from .codegen_batch import _BINARY, _EPS, _NEG_SLOPE, _PASS, _UNARY, BatchCode
+from .codegen_batch import _BINARY, _EPS, _NEG_SLOPE, _PASS, _UNARY, BatchCode, factory_source
 from .codegen_batch import _Gen as _NodeGen
 from .dataflow import Dataflow, analyse
 from .plan import OpPlan, Plan
@@ -365,26 +365,7 @@ class _Gen(_NodeGen):
 def generate_grouped_source(plan: Plan) -> tuple[str, list[int]]:
     """Source of the factory ``_make(T, V, U, M, E, K, X)`` (as
     :func:`bagel.codegen_batch.generate_batch_source`) and the extern op indices."""
-    ops = plan.live_ops()
-    g = _Gen(plan, ops)
-    lines = g.body()
-    slots = sorted({s for op in ops for s in op.outs} | {s for op in ops for s in op.reads()})
-    src = ["def _make(T, V, U, M, E, K, X):", "    B = V.shape[1]"]
-    src += [f"    p{i} = T[{i}]" for i in sorted(g.params_used)]
-    src += [f"    v{s} = V[{s}]" for s in slots]
-    src += [f"    {line}" for line in g.consts]
-    src += [f"    u{i} = U[{i}]" for i in range(plan.n_inputs)]
-    src += [f"    m{i} = M[{i}]" for i in range(3)]
-    src += [f"    t{i} = M[{3 + i}]" for i in range(3)]
-    src += ["    k0 = K[0]"]
-    externs = [k for k, op in enumerate(ops) if op.kind == "EXTERN"]
-    src += [f"    x{k} = X[{k}]" for k in externs]
-    src += [f"    {line}" for line in g.folded]
-    src += [f"    {line}" for line in g.defs]
-    src.append("    def step():")
-    src.extend(f"        {line}" for line in lines or ["pass"])
-    src.append("    return step")
-    return "\n".join(src) + "\n", externs
+    return factory_source(plan, _Gen, head=("B = V.shape[1]",))
 
 
 class GroupedCode(BatchCode):
