@@ -119,72 +119,8 @@ class _Gen:
 
     def merge(self, port: PortPlan, m: str) -> None:
         """Emit code leaving the merged value of ``port`` in buffer ``m``."""
-        b, d = self.p(port.bias), self.p(port.default)
-        edges = self.edge_values(port)
-        kind = port.merge
-        L = self.lines
-        if kind in ("SUM", "MEAN"):
-            start = b if kind == "SUM" else "0.0"
-            if not edges:
-                L.append(f"_add({start}, {d}, {m})")
-            for i, (v, w) in enumerate(edges):
-                e = self.term(v, w, "t0")
-                L.append(f"_add({start if i == 0 else m}, {e}, {m})")
-            if kind == "MEAN":
-                L.append(f"_div({m}, {float(max(len(edges), 1))!r}, {m})")
-                L.append(f"_add({m}, {b}, {m})")
-        elif kind == "PRODUCT":
-            if not edges:
-                L.append(f"_mul({b}, {d}, {m})")
-            for i, (v, w) in enumerate(edges):
-                e = self.term(v, w, "t0")
-                L.append(f"_mul({b if i == 0 else m}, {e}, {m})")
-        elif kind in ("MIN", "MAX"):
-            cmp = "_less" if kind == "MIN" else "_greater"
-            L.append(f"_copy({m}, {b})")
-            for v, w in edges or [(d, None)]:
-                e = self.term(v, w, "t0")
-                # c_bagel: `if (e < value) value = e;` (a NaN never replaces)
-                L.append(f"{cmp}({e}, {m}, k0)")
-                L.append(f"_copy({m}, {e}, where=k0)")
-        elif kind == "WEIGHTED_SUM":
-            if not edges:
-                L.append(f"_add(0.0, {d}, {m})")
-                L.append(f"_add({m}, {b}, {m})")
-                return
-            for i, (v, w) in enumerate(edges):
-                e = self.term(v, w, "t0")
-                L.append(f"_add({'0.0' if i == 0 else m}, {e}, {m})")
-                L.append(f"_fabs({w if w is not None else '1.0'}, t1)")
-                L.append(f"_add({'0.0' if i == 0 else 't2'}, t1, t2)")
-            L.append(f"_div({m}, t2, {m})")
-            L.append(f"_add({m}, {b}, {m})")
-            L.append(f"_greater(t2, {_EPS}, k0)")
-            L.append("_not(k0, k0)")
-            L.append(f"_copy({m}, {b}, where=k0)")
-        elif kind == "MEDIAN":
-            if not edges:
-                L.append(f"_add({d}, {b}, {m})")
-                return
-            for i, (v, w) in enumerate(edges):
-                if w is None:
-                    L.append(f"_copy(E[{i}], {v})")
-                else:
-                    L.append(f"_mul({v}, {w}, E[{i}])")
-            L.append(f"_median(E[:{len(edges)}], {m})")
-            L.append(f"_add({m}, {b}, {m})")
-        elif kind == "NORM":
-            L.append(f"_mul({b}, {b}, {m})")
-            for v, w in edges or [(d, None)]:
-                if w is None:
-                    L.append(f"_mul({v}, {v}, t0)")
-                else:
-                    L.append(f"_mul({v}, {w}, t0)")
-                    L.append("_mul(t0, t0, t0)")
-                L.append(f"_add({m}, t0, {m})")
-            L.append(f"_sqrt({m}, {m})")
-        else:
-            raise ValueError(f"unknown merge {kind!r}")
+        emit_merge(self.lines, port.merge, self.p(port.bias), self.p(port.default),
+                   self.edge_values(port), m)
 
     def op(self, k: int, op: OpPlan, out: str | None = None) -> None:
         """Emit operation ``k``, its output into row ``out`` (default ``v<slot>``)."""
@@ -260,6 +196,87 @@ class _Gen:
                 self.lines.append(f"_copy(v{slot}, q{slot})")
         return self.lines
 
+
+
+def emit_merge(L: list[str], kind: str, b: str, d: str, edges: list[tuple[str, str | None]],
+               m: str, t: tuple[str, str, str] = ("t0", "t1", "t2"), k0: str = "k0",
+               median_rows: str = "E", median_call: str | None = None) -> None:
+    """Append to ``L`` the code that leaves a port's merged value in ``m``.
+
+    The one merge emitter of the batched step, per node (names of the per-node factory,
+    the defaults) and per group of like nodes (:mod:`bagel.codegen_grouped` passes its
+    row buffers). ``b``/``d`` name the bias and default, ``edges`` the (value, weight)
+    names of the incoming terms (weight None: an external input, weight 1); ``t`` are
+    scratch buffers, ``k0`` a bool buffer, ``median_rows`` the stack MEDIAN fills and
+    ``median_call`` its median call (default: over the first rows of ``median_rows``).
+    """
+    t0, t1, t2 = t
+
+    def term(value: str, weight: str | None) -> str:
+        if weight is None:
+            return value  # an external input arrives with weight 1 (x * 1.0 == x)
+        L.append(f"_mul({value}, {weight}, {t0})")
+        return t0
+
+    if kind in ("SUM", "MEAN"):
+        start = b if kind == "SUM" else "0.0"
+        if not edges:
+            L.append(f"_add({start}, {d}, {m})")
+        for i, (v, w) in enumerate(edges):
+            L.append(f"_add({start if i == 0 else m}, {term(v, w)}, {m})")
+        if kind == "MEAN":
+            L.append(f"_div({m}, {float(max(len(edges), 1))!r}, {m})")
+            L.append(f"_add({m}, {b}, {m})")
+    elif kind == "PRODUCT":
+        if not edges:
+            L.append(f"_mul({b}, {d}, {m})")
+        for i, (v, w) in enumerate(edges):
+            L.append(f"_mul({b if i == 0 else m}, {term(v, w)}, {m})")
+    elif kind in ("MIN", "MAX"):
+        cmp = "_less" if kind == "MIN" else "_greater"
+        L.append(f"_copy({m}, {b})")
+        for v, w in edges or [(d, None)]:
+            e = term(v, w)
+            # c_bagel: `if (e < value) value = e;` (a NaN never replaces)
+            L.append(f"{cmp}({e}, {m}, {k0})")
+            L.append(f"_copy({m}, {e}, where={k0})")
+    elif kind == "WEIGHTED_SUM":
+        if not edges:
+            L.append(f"_add(0.0, {d}, {m})")
+            L.append(f"_add({m}, {b}, {m})")
+            return
+        for i, (v, w) in enumerate(edges):
+            L.append(f"_add({'0.0' if i == 0 else m}, {term(v, w)}, {m})")
+            L.append(f"_fabs({w if w is not None else '1.0'}, {t1})")
+            L.append(f"_add({'0.0' if i == 0 else t2}, {t1}, {t2})")
+        L.append(f"_div({m}, {t2}, {m})")
+        L.append(f"_add({m}, {b}, {m})")
+        L.append(f"_greater({t2}, {_EPS}, {k0})")
+        L.append(f"_not({k0}, {k0})")
+        L.append(f"_copy({m}, {b}, where={k0})")
+    elif kind == "MEDIAN":
+        if not edges:
+            L.append(f"_add({d}, {b}, {m})")
+            return
+        for i, (v, w) in enumerate(edges):
+            if w is None:
+                L.append(f"_copy({median_rows}[{i}], {v})")
+            else:
+                L.append(f"_mul({v}, {w}, {median_rows}[{i}])")
+        L.append(median_call or f"_median({median_rows}[:{len(edges)}], {m})")
+        L.append(f"_add({m}, {b}, {m})")
+    elif kind == "NORM":
+        L.append(f"_mul({b}, {b}, {m})")
+        for v, w in edges or [(d, None)]:
+            if w is None:
+                L.append(f"_mul({v}, {v}, {t0})")
+            else:
+                L.append(f"_mul({v}, {w}, {t0})")
+                L.append(f"_mul({t0}, {t0}, {t0})")
+            L.append(f"_add({m}, {t0}, {m})")
+        L.append(f"_sqrt({m}, {m})")
+    else:
+        raise ValueError(f"unknown merge {kind!r}")
 
 def generate_batch_source(plan: Plan) -> tuple[str, list[int]]:
     """Source of the factory ``_make(T, V, U, M, E, K, X)`` and the extern op indices."""

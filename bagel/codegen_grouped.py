@@ -29,7 +29,16 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from .codegen_batch import _BINARY, _EPS, _NEG_SLOPE, _PASS, _UNARY, BatchCode, factory_source
+from .codegen_batch import (
+    _BINARY,
+    _EPS,
+    _NEG_SLOPE,
+    _PASS,
+    _UNARY,
+    BatchCode,
+    emit_merge,
+    factory_source,
+)
 from .codegen_batch import _Gen as _NodeGen
 from .dataflow import Dataflow, analyse
 from .plan import OpPlan, Plan
@@ -203,61 +212,12 @@ class _Gen(_NodeGen):
         t0, t1, t2 = (self.buffer(n, k + j) for j in range(3))
         k0 = self.buffer(n, 0, "b")
 
-        def term(v: str, w: str | None) -> str:
-            if w is None:
-                return v
-            L.append(f"_mul({v}, {w}, {t0})")
-            return t0
-
-        if kind in ("SUM", "MEAN"):
-            start = b if kind == "SUM" else "0.0"
-            for i, (v, w) in enumerate(sources):
-                L.append(f"_add({start if i == 0 else m}, {term(v, w)}, {m})")
-            if kind == "MEAN":
-                L.append(f"_div({m}, {float(len(sources))!r}, {m})")
-                L.append(f"_add({m}, {b}, {m})")
-        elif kind == "PRODUCT":
-            for i, (v, w) in enumerate(sources):
-                L.append(f"_mul({b if i == 0 else m}, {term(v, w)}, {m})")
-        elif kind in ("MIN", "MAX"):
-            cmp = "_less" if kind == "MIN" else "_greater"
-            L.append(f"_copy({m}, {b})")
-            for v, w in sources:
-                e = term(v, w)
-                L.append(f"{cmp}({e}, {m}, {k0})")
-                L.append(f"_copy({m}, {e}, where={k0})")
-        elif kind == "WEIGHTED_SUM":
-            for i, (v, w) in enumerate(sources):
-                L.append(f"_add({'0.0' if i == 0 else m}, {term(v, w)}, {m})")
-                L.append(f"_fabs({w if w is not None else '1.0'}, {t1})")
-                L.append(f"_add({'0.0' if i == 0 else t2}, {t1}, {t2})")
-            L.append(f"_div({m}, {t2}, {m})")
-            L.append(f"_add({m}, {b}, {m})")
-            L.append(f"_greater({t2}, {_EPS}, {k0})")
-            L.append(f"_not({k0}, {k0})")
-            L.append(f"_copy({m}, {b}, where={k0})")
-        elif kind == "MEDIAN":
+        h = median_call = None
+        if kind == "MEDIAN":  # the rows of every source, stacked, for one median call
             h = self.name("h")
             self.defs.append(f"{h} = _empty(({len(sources)}, {n}, B))")
-            for i, (v, w) in enumerate(sources):
-                if w is None:
-                    L.append(f"_copy({h}[{i}], {v})")
-                else:
-                    L.append(f"_mul({v}, {w}, {h}[{i}])")
-            L.append(f"_median({h}.reshape({len(sources)}, -1), {m}.reshape(-1))")
-            L.append(f"_add({m}, {b}, {m})")
-        elif kind == "NORM":
-            L.append(f"_mul({b}, {b}, {m})")
-            for v, w in sources:
-                if w is None:
-                    L.append(f"_mul({v}, {v}, {t0})")
-                else:
-                    L.append(f"_mul({v}, {w}, {t0})")
-                    L.append(f"_mul({t0}, {t0}, {t0})")
-                L.append(f"_add({m}, {t0}, {m})")
-            L.append(f"_sqrt({m}, {m})")
-        else:
-            raise ValueError(f"unknown merge {kind!r}")
+            median_call = f"_median({h}.reshape({len(sources)}, -1), {m}.reshape(-1))"
+        emit_merge(L, kind, b, "", sources, m, (t0, t1, t2), k0, h or "", median_call)
         return k + 3 - n_scratch
 
     def group(self, ks: list[int]) -> None:
