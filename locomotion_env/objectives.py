@@ -12,17 +12,21 @@ failed evaluation scores ``FAILURE_FITNESS`` and a collision at ``t_ms`` scores
     For learning to walk, from an untuned (standing) CPG for instance. The paper's
     fitness pays for distance only up to 3 m (``f_t1``) and weakly, so a gait that
     shuffles in place with little slip scores about as well as a walk (17.5 against
-    16.9 over 30 s). ``walk`` scales the distance cap to the episode and adds a speed
-    shortfall that costs as much as slippage does::
+    16.9 over 30 s). ``walk`` scales the distance cap to the episode, adds a speed
+    shortfall that costs as much as slippage does, and charges the heading change::
 
-        f = f_s + 0.5 (f_t1' + f_t2) + f_speed
-        f_t1'   = (theta + rho) / (min(p_x, v* T) + 0.1)   (eq. 2, cap v* T instead of 3 m)
-        f_speed = 100 * max(0, 1 - v / v*)
+        f = f_s + 0.5 (f_t1' + f_t2) + f_speed + f_heading
+        f_t1'     = (theta + rho) / (min(p_x, v* T) + 0.1)   (eq. 2, cap v* T instead of 3 m)
+        f_speed   = 100 * max(0, 1 - v / v*)
+        f_heading = W_h |heading|
 
     with ``v* = WALK_TARGET_SPEED`` (0.3 m/s), ``T`` the scored window (s), ``v`` the
-    mean forward speed over it (m/s; ``f_speed = 100`` when it is undefined). Standing
-    still costs 100 points of ``f_speed``, as it costs 100 % of slip; at or above
-    ``v*`` the term is 0 and the rest is the paper's fitness (with the scaled cap).
+    mean forward speed over it (m/s; ``f_speed = 100`` when it is undefined) and
+    ``W_h = STRAIGHT_HEADING_WEIGHT`` (10 per rad). Standing still costs 100 points of
+    ``f_speed``, as it costs 100 % of slip; at or above ``v*`` the term is 0. The
+    heading term is there because the speed is measured along the world x axis: open-loop
+    gaits selected on 10 s without it turned 1.7 to 2.4 rad in 30 s and so lost their
+    forward speed over the longer episode (docs/results.md, "From an untuned CPG").
 
 ``straight``
     The paper's fitness plus the heading change and the sideways drift (issue 17)::
@@ -69,7 +73,7 @@ TERM_UNITS = {
     "paper_fitness": ("", "paper fitness, eq. 1"),
     "f_t1_walk": ("Nm/m", "effort per distance, distance capped at v* T (walk)"),
     "f_speed": ("", "speed shortfall, 100 (1 - v / v*) (walk)"),
-    "f_heading": ("", "heading term, 10 per rad (straight)"),
+    "f_heading": ("", "heading term, 10 per rad (walk, straight)"),
     "f_lateral": ("", "lateral term, 10 per m (straight)"),
 }
 
@@ -110,9 +114,9 @@ class Objective:
         Returns
         -------
         dict of str to float
-            ``paper_fitness`` and, for ``walk``, ``f_t1_walk`` (Nm/m) and ``f_speed``
-            (points); for ``straight``, ``f_heading`` and ``f_lateral`` (points). With a
-            collision or failure the objective's own terms are NaN.
+            ``paper_fitness`` and, for ``walk``, ``f_t1_walk`` (Nm/m), ``f_speed`` and
+            ``f_heading`` (points); for ``straight``, ``f_heading`` and ``f_lateral``
+            (points). With a collision or failure the objective's own terms are NaN.
         """
         if self.name == "paper":
             return {}
@@ -120,9 +124,10 @@ class Objective:
         ended = m.failed or m.collided
         if self.name == "walk":
             if ended:
-                out.update(f_t1_walk=math.nan, f_speed=math.nan)
+                out.update(f_t1_walk=math.nan, f_speed=math.nan, f_heading=math.nan)
             else:
-                out.update(f_t1_walk=self._f_t1_walk(m), f_speed=self._f_speed(m))
+                out.update(f_t1_walk=self._f_t1_walk(m), f_speed=self._f_speed(m),
+                           f_heading=STRAIGHT_HEADING_WEIGHT * abs(m.heading))
         else:
             if ended:
                 out.update(f_heading=math.nan, f_lateral=math.nan)
@@ -137,7 +142,8 @@ class Objective:
         if self.name == "paper" or m.failed or m.collided:
             return paper_fitness(m)
         if self.name == "walk":
-            value = m.slip_percent + 0.5 * (self._f_t1_walk(m) + m.f_t2) + self._f_speed(m)
+            value = (m.slip_percent + 0.5 * (self._f_t1_walk(m) + m.f_t2) + self._f_speed(m)
+                     + STRAIGHT_HEADING_WEIGHT * abs(m.heading))
         else:
             value = (m.slip_percent + 0.5 * (m.f_t1 + m.f_t2)
                      + STRAIGHT_HEADING_WEIGHT * abs(m.heading)

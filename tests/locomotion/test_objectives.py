@@ -43,12 +43,15 @@ def test_walk_objective_by_hand():
     m = _metrics()  # 6 m: under the scaled cap, 0.2 of the 0.3 m/s target
     f_t1 = 1.5 / (6.0 + 0.1)
     f_speed = 100.0 * (1.0 - 0.2 / 0.3)
-    assert walk.fitness(m) == pytest.approx(12.0 + 0.5 * (f_t1 + T2) + f_speed, rel=1e-12)
+    f_heading = 10.0 * 0.2  # 10 per rad of heading change
+    assert walk.fitness(m) == pytest.approx(12.0 + 0.5 * (f_t1 + T2) + f_speed + f_heading,
+                                            rel=1e-12)
     terms = walk.terms(m)
     assert terms["f_t1_walk"] == pytest.approx(f_t1)
     assert terms["f_speed"] == pytest.approx(f_speed)
+    assert terms["f_heading"] == pytest.approx(f_heading)
     assert terms["paper_fitness"] == le.paper_fitness(m)
-    fast = _metrics(p_x=12.0, mean_speed=0.4)  # past the cap and the target: no speed term
+    fast = _metrics(p_x=12.0, mean_speed=0.4, heading=0.0)  # past the cap and the target, straight
     assert walk.fitness(fast) == pytest.approx(12.0 + 0.5 * (1.5 / 8.8 + T2), rel=1e-12)
     assert walk.terms(fast)["f_speed"] == 0.0
     # a short episode has a shorter cap
@@ -68,6 +71,9 @@ def test_walk_ranks_a_low_slip_shuffle_below_a_slipping_walk():
     standing = _metrics(p_x=0.0, mean_speed=0.0, slip_percent=100.0)
     assert obj.fitness(standing) > obj.fitness(shuffle)
     assert obj.terms(_metrics(mean_speed=math.nan))["f_speed"] == 100.0
+    # of two gaits at the target speed, the one that turns costs more
+    turning = _metrics(p_x=8.7, mean_speed=0.3, slip_percent=17.0, heading=0.7)
+    assert obj.fitness(turning) - obj.fitness(walk) == pytest.approx(10.0 * (0.7 - 0.2))
 
 
 def test_straight_objective_by_hand():
