@@ -26,7 +26,8 @@ evaluations per second of a closed-loop CPG (the default CPG with yaw-rate feedb
 hip-yaw outputs and roll feedback into the hip-roll outputs, each individual with its own
 gains) on the batched closed-loop path, against the open-loop rollout path of the default
 CPG (the same graph size) and against the step-by-step path, serial, with 2 rollout threads
-and on a pool of 2 worker processes; medians over the repeats.
+and on a pool of 2 worker processes (the pool's candidates packed and chunked as ``bolero
+evolve`` sends them); medians over the repeats.
 """
 
 from __future__ import annotations
@@ -119,6 +120,7 @@ def closed_loop_table(n: int, repeat: int) -> None:
     import os
 
     import bagel
+    from bolero_core.parallel.packing import GraphPacker
     from bolero_core.parallel.pool import ProcessPoolEvaluator
     from locomotion_env import closed_loop
 
@@ -152,8 +154,13 @@ def closed_loop_table(n: int, repeat: int) -> None:
     rows.append(("serial", "(s) closed loop, step by step", stepped))
     pool = ProcessPoolEvaluator(le.LocomotionTask(cfg), n_workers=2)
     closers.append(pool.close)
-    rows.append(("pool of 2", "(o) open loop, default CPG", lambda: pool.map(ol, seeds)))
-    rows.append(("pool of 2", "(c) closed loop, batched", lambda: pool.map(cl, seeds)))
+    # as bolero evolve sends them: packed (each structure once per message), chunked as the
+    # task asks (closed loop: one chunk per worker)
+    packer = GraphPacker()
+    rows.append(("pool of 2", "(o) open loop, default CPG",
+                 lambda: pool.map([packer(g) for g in ol], seeds)))
+    rows.append(("pool of 2", "(c) closed loop, batched",
+                 lambda: pool.map([packer(g) for g in cl], seeds)))
     for _, _, fn in rows:  # warm up: compile, load the model, start the workers
         if fn is not stepped:
             fn()

@@ -48,7 +48,7 @@ from .pushes import PUSH_CONTROL_SPEC, applied_pushes, push_controls, pushes_ena
 from .robot import RobotModel
 from .simulation import Outcome, _Recorder
 
-__all__ = ["ClosedLoopRunner", "BLOCK_STEPS", "GraphFault", "closed_loop_groups",
+__all__ = ["ClosedLoopRunner", "BLOCK_STEPS", "GraphFault", "PackedMember", "closed_loop_groups",
            "population_controller"]
 
 #: Control steps of raw rows collected before they are handed to the recorders (1 s).
@@ -67,6 +67,31 @@ STEP_BACKEND = "c"
 CHECK_STEPS = 10
 
 _FULL = mujoco.mjtState.mjSTATE_FULLPHYSICS
+
+
+class PackedMember:
+    """A closed-loop graph given as its structure's binding and its own numbers.
+
+    What a packed candidate (:class:`bolero_core.parallel.packing.PackedGraph`) becomes on
+    the closed-loop path: its numbers join the batch as one parameter row, so the graph is
+    not rebuilt (a copy of a 240-node graph costs about 20 ms, the physics of a 10 s
+    episode about 170 ms). Only a member that must be stepped alone is unpacked.
+
+    Parameters
+    ----------
+    binding : GraphBinding
+        The structure's graph (shared, its numbers are not this member's) bound to the robot.
+    table : array, shape (n_params,)
+        This graph's numbers, ``bagel.parameter_table`` order.
+    unpack : callable
+        ``unpack()`` rebuilds the graph itself.
+    """
+
+    __slots__ = ("binding", "table", "unpack")
+    open_loop = False
+
+    def __init__(self, binding: GraphBinding, table: np.ndarray, unpack: Any) -> None:
+        self.binding, self.table, self.unpack = binding, table, unpack
 
 
 class GraphFault(Exception):
@@ -484,28 +509,35 @@ def closed_loop_groups(robot: RobotModel, controllers: list[BoundController]
         whose graph splits (computing most of it ahead beats stepping it whole).
     single : list of int
         Controllers to step one by one (another kind, alone in its structure and not split,
-        or a graph that cannot be batched).
+        or a graph that cannot be batched). A :class:`PackedMember` among them is to be
+        unpacked first.
     """
     found: dict[Any, list[tuple[int, Any]]] = {}
     single: list[int] = []
     for i, ctrl in enumerate(controllers):
-        item = (_stack_item(ctrl) if isinstance(ctrl, GraphBinding) and not ctrl.open_loop
-                else None)
+        if isinstance(ctrl, PackedMember):
+            item = (ctrl, ctrl.binding.key)
+        else:
+            item = (_stack_item(ctrl) if isinstance(ctrl, GraphBinding) and not ctrl.open_loop
+                    else None)
         if item is None:
             single.append(i)
         else:
             found.setdefault(item[1], []).append((i, item[0]))
     groups = []
     for key, members in found.items():
-        first: GraphBinding = controllers[members[0][0]]  # type: ignore[assignment]
+        first = controllers[members[0][0]]
+        if isinstance(first, PackedMember):
+            first = first.binding
         if len(members) < 2 and not (isinstance(first.graph, bagel.Graph)
                                      and _split_for(first.graph, key) is not None):
             # alone and not split: the single-instance code steps the whole graph faster
             single.append(members[0][0])
             continue
         try:
-            if all(isinstance(item, bagel.Graph) for _, item in members):
-                rows = np.stack([bagel.parameter_table(item) for _, item in members])
+            if all(isinstance(item, (bagel.Graph, PackedMember)) for _, item in members):
+                rows = np.stack([item.table if isinstance(item, PackedMember)
+                                 else bagel.parameter_table(item) for _, item in members])
                 controller = population_controller(robot, first, rows=rows)
             else:
                 ev = bagel.GraphEvaluator.stack([item for _, item in members],

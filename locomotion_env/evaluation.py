@@ -29,11 +29,18 @@ import numpy as np
 import bagel
 from bolero_core.evaluation import EvaluationResult
 from bolero_core.parallel import worker_threads
+from bolero_core.parallel.common import even_chunks
 from bolero_core.parallel.packing import PackedGraph
 
 from .batching import control_source, control_sources, population_sources
 from .binding import BoundController, GraphBinding, bind_controller, is_graph, load_graph
-from .closed_loop import ClosedLoopRunner, GraphFault, closed_loop_groups, population_controller
+from .closed_loop import (
+    ClosedLoopRunner,
+    GraphFault,
+    PackedMember,
+    closed_loop_groups,
+    population_controller,
+)
 from .config import EnvConfig, load_env_config
 from .errors import ControllerError, LocomotionError
 from .fitness import FAILURE_FITNESS, EpisodeMetrics
@@ -189,6 +196,14 @@ def _result(metrics: EpisodeMetrics) -> EvaluationResult:
                             failed=metrics.failed, error=metrics.failure)
 
 
+def _reads_sensors(candidate: Any) -> bool:
+    """True for a graph (or packed graph) with an input other than ``time``: closed loop."""
+    graph = candidate.template if isinstance(candidate, PackedGraph) else candidate
+    if not isinstance(graph, bagel.Graph):
+        return False
+    return not set(graph.input_names) <= {"time"}
+
+
 class LocomotionTask:
     """A picklable evaluation task for bolero_core's batch :class:`~bolero_core.evaluation.Evaluator`.
 
@@ -267,6 +282,26 @@ class LocomotionTask:
         should); never raises for a bad candidate (a failed result instead)."""
         return self.evaluate_batch([candidate], [seed], serial=True)[0]
 
+    def chunk_sizes(self, candidates: Sequence[Any], workers: int) -> list[int] | None:
+        """How a parallel back-end best cuts a batch
+        (:func:`bolero_core.parallel.common.chunk_plan`).
+
+        Closed-loop graphs of one structure run as one batched evaluation per chunk, and
+        each control step's fixed cost (the batched graph step, one rollout call) is shared
+        by the chunk's graphs, so they go one chunk per worker
+        (:func:`~bolero_core.parallel.common.even_chunks`). For open-loop candidates None:
+        the back-end's guided chunks. The candidates made so far decide (the first is made
+        here; a batch of :class:`~bolero_core.parallel.common.LazyBatch` makes the others
+        later).
+        """
+        if not len(candidates):
+            return None
+        peek = getattr(candidates, "peek", candidates.__getitem__)
+        made = [candidates[0]] + [peek(i) for i in range(1, len(candidates))]
+        if any(_reads_sensors(c) for c in made if c is not None):
+            return even_chunks(len(candidates), workers)
+        return None
+
     def evaluate_batch(self, candidates: Sequence[Any], seeds: Sequence[int],
                        serial: bool = False) -> list[EvaluationResult]:
         """Score controllers, results in input order.
@@ -290,8 +325,13 @@ class LocomotionTask:
         for i, (candidate, seed) in enumerate(zip(candidates, seeds, strict=True)):
             try:
                 if isinstance(candidate, PackedGraph):
-                    if self._packed_binding(candidate) is not None:
+                    structure = self._packed_binding(candidate)
+                    if structure is not None and structure.open_loop:
                         packed.setdefault(candidate.digest, []).append(i)
+                        continue
+                    if structure is not None:  # closed loop: a parameter row of its structure
+                        closed.append((i, PackedMember(structure, candidate.table,
+                                                       candidate.graph), int(seed)))
                         continue
                     candidate = candidate.graph()
                 bound = bind_controller(candidate, robot)
@@ -327,14 +367,14 @@ class LocomotionTask:
 
     def _packed_binding(self, packed: PackedGraph) -> GraphBinding | None:
         """The binding of a packed graph's structure (cached per structure), or None when
-        the graph takes the ordinary path (closed-loop, or its binding fails: then the
-        rebuilt graph gives the error)."""
+        the graph takes the ordinary path (its binding fails: then the rebuilt graph gives
+        the error)."""
         if packed.digest not in self._packed:
             try:
                 bound = bind_controller(packed.template, self.robot)
             except Exception:  # noqa: BLE001 - reported by the ordinary path
                 bound = None
-            ok = isinstance(bound, GraphBinding) and bound.open_loop
+            ok = isinstance(bound, GraphBinding) and (bound.open_loop or bound.key is not None)
             if len(self._packed) >= 64:  # a bounded table: drop the oldest structure
                 self._packed.pop(next(iter(self._packed)))
             self._packed[packed.digest] = bound if ok else None
@@ -411,7 +451,14 @@ class LocomotionTask:
             for j, outcome in zip(members, outcomes, strict=True):
                 results[closed[j][0]] = _result(outcome.metrics(robot))
         for j in sorted(single):
-            self._step_one(*closed[j], results)
+            i, bound, seed = closed[j]
+            if isinstance(bound, PackedMember):
+                try:
+                    bound = bind_controller(bound.unpack(), robot)
+                except Exception as exc:  # noqa: BLE001 - no exception escapes an evaluation
+                    results[i] = _result(failed_metrics(f"{type(exc).__name__}: {exc}"))
+                    continue
+            self._step_one(i, bound, seed, results)
 
     def evaluate_parameters(self, graph: Any, params: np.ndarray,
                             seeds: Sequence[int]) -> list[EvaluationResult]:

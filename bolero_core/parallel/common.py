@@ -30,6 +30,8 @@ __all__ = [
     "check_batch",
     "evaluate_chunk",
     "failure_fitness_of",
+    "chunk_plan",
+    "even_chunks",
     "guided_chunks",
     "has_batch_method",
     "terminal_signals_blocked",
@@ -144,6 +146,32 @@ def guided_chunks(n: int, workers: int) -> list[int]:
         sizes.append(size)
         left -= size
     return sizes
+
+
+def even_chunks(n: int, workers: int) -> list[int]:
+    """One chunk per worker, sizes differing by at most one (adding up to ``n``).
+
+    For a task whose cost per candidate falls with the chunk's size (a batched closed-loop
+    evaluation shares every control step's overhead among the chunk's candidates).
+    """
+    parts = max(1, min(int(n), int(workers)))
+    base, extra = divmod(int(n), parts)
+    return [base + 1] * extra + [base] * (parts - extra)
+
+
+def chunk_plan(task: Task, candidates: Sequence[Any], workers: int) -> int | list[int]:
+    """How a back-end cuts a batch when its ``chunk_size`` is not set.
+
+    A task without ``evaluate_batch`` takes one candidate at a time. A task may say how
+    its batch is best cut: ``task.chunk_sizes(candidates, workers)`` returns the sizes, or
+    None for no preference. Otherwise :func:`guided_chunks`. The chunks never change a
+    result (:func:`evaluate_chunk`), only the time.
+    """
+    if not has_batch_method(task):
+        return 1
+    preferred = getattr(task, "chunk_sizes", None)
+    sizes = preferred(candidates, workers) if callable(preferred) else None
+    return list(sizes) if sizes is not None else guided_chunks(len(candidates), workers)
 
 
 class LazyBatch(Sequence):

@@ -41,10 +41,9 @@ from .common import (
     EvaluatorStats,
     Ledger,
     check_batch,
+    chunk_plan,
     evaluate_chunk,
     failure_fitness_of,
-    guided_chunks,
-    has_batch_method,
     terminal_signals_blocked,
 )
 from .dask_address import parse_dask_address
@@ -311,9 +310,7 @@ class DaskEvaluator(Evaluator):
         candidates = list(candidates)
         threads = max(1, self.n_threads())
         limit = self.max_in_flight or max(32, 4 * threads)
-        chunk: int | list[int] = self.chunk_size or 1
-        if self.chunk_size is None and has_batch_method(self.task):
-            chunk = guided_chunks(len(candidates), threads)
+        chunk = self.chunk_size or chunk_plan(self.task, candidates, threads)
         ledger = Ledger(
             n=len(candidates), chunk_size=chunk, timeout=self.timeout, retries=self.retries,
             max_losses=2, failure_fitness=self.failure_fitness, stats=self.stats,

@@ -32,10 +32,9 @@ from .common import (
     Ledger,
     available_cores,
     check_batch,
+    chunk_plan,
     evaluate_chunk,
     failure_fitness_of,
-    guided_chunks,
-    has_batch_method,
     terminal_signals_blocked,
 )
 from .errors import ParallelError
@@ -260,7 +259,7 @@ class ProcessPoolEvaluator(Evaluator):
             candidates = list(candidates)
         self._fill()
         ledger = Ledger(
-            n=len(candidates), chunk_size=self._chunk(len(candidates)), timeout=self.timeout,
+            n=len(candidates), chunk_size=self._chunk(candidates), timeout=self.timeout,
             retries=self.retries, max_losses=self.max_worker_losses,
             failure_fitness=self.failure_fitness, stats=self.stats,
         )
@@ -279,10 +278,10 @@ class ProcessPoolEvaluator(Evaluator):
             raise
         return list(ledger.results)
 
-    def _chunk(self, n: int) -> int | list[int]:
+    def _chunk(self, candidates: Sequence[Any]) -> int | list[int]:
         if self.chunk_size is not None:
             return self.chunk_size
-        return guided_chunks(n, self.n_workers) if has_batch_method(self.task) else 1
+        return chunk_plan(self.task, candidates, self.n_workers)
 
     def _dispatch(self, ledger: Ledger, candidates: list, seeds: list[int]) -> None:
         for worker in self._workers:

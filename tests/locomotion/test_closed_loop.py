@@ -282,3 +282,65 @@ def test_a_single_split_graph_takes_the_batched_path(monkeypatch, population, re
     assert sizes == [1]
     m = reference[1].metrics(task.robot)
     assert result.fitness == m.fitness and result.metrics["collided"]
+
+
+def test_packed_graphs_join_the_batch_as_parameter_rows(monkeypatch, population, reference):
+    """Packed closed-loop candidates (as bolero evolve sends them) are batched from their
+    numbers without rebuilding the graphs; one alone in a structure that does not split is
+    rebuilt and stepped. Every result is the step path's."""
+    from bolero_core.parallel.packing import GraphPacker, PackedGraph
+
+    g = bagel.load_graph(str(GRAPHS / "easy4_cpg.yml"))
+    contact = g.add_node("INPUT", "fl_contact")
+    g.add_edge(contact.id, 0, g.node_by_name("phase").id, 0, weight=0.2)  # no split
+    packer = GraphPacker()
+    candidates = [packer(h) for h in population[:4]] + [packer(g)]
+    assert all(isinstance(c, PackedGraph) for c in candidates)
+    rebuilt = []
+    real_graph = PackedGraph.graph
+
+    def counting_graph(self):
+        rebuilt.append(self.digest)
+        return real_graph(self)
+
+    sizes = []
+    real_run = ClosedLoopRunner.run_controller
+
+    def counting_run(self, controller, *args):
+        sizes.append(controller.n)
+        return real_run(self, controller, *args)
+
+    monkeypatch.setattr(PackedGraph, "graph", counting_graph)
+    monkeypatch.setattr(ClosedLoopRunner, "run_controller", counting_run)
+    task = le.LocomotionTask(THREE_S, nthread=0)
+    try:
+        results = task.evaluate_batch(candidates, [0, 1, 2, 3, 4])
+    finally:
+        task.close()
+    assert sizes == [4]  # the four of one structure in one batch
+    assert rebuilt == [candidates[4].digest]  # only the one stepped alone
+    for ref, r in zip(reference[:4], results[:4], strict=True):
+        m = ref.metrics(task.robot)
+        assert r.fitness == m.fitness
+        np.testing.assert_equal(r.metrics, m.as_dict())
+    f, m = le.evaluate(g, THREE_S, 4, path="step")
+    assert results[4].fitness == f
+    np.testing.assert_equal(results[4].metrics, m.as_dict())
+
+
+def test_closed_loop_batches_go_one_chunk_per_worker(population):
+    """The task asks a parallel back-end for one chunk per worker when a batch holds
+    closed-loop graphs (each chunk is one batched evaluation), and for nothing otherwise."""
+    from bolero_core.parallel.common import LazyBatch
+    from bolero_core.parallel.packing import GraphPacker
+
+    task = le.LocomotionTask(THREE_S, nthread=0)
+    cpg = bagel.load_graph(str(GRAPHS / "easy4_cpg.yml"))
+    assert task.chunk_sizes([cpg] * 6, 2) is None
+    assert task.chunk_sizes([], 2) is None
+    assert task.chunk_sizes(population, 2) == [3, 2]
+    assert task.chunk_sizes([cpg, cpg, population[0]], 2) == [2, 1]
+    packer = GraphPacker()
+    assert task.chunk_sizes([packer(g) for g in population[:4]], 2) == [2, 2]
+    lazy = LazyBatch(population[:4], packer)
+    assert task.chunk_sizes(lazy, 2) == [2, 2] and lazy.peek(1) is None  # only the first made

@@ -16,7 +16,14 @@ from bolero_core.parallel import (
     parse_dask_address,
     worker_threads,
 )
-from bolero_core.parallel.common import EvaluatorStats, Ledger, failure_fitness_of
+from bolero_core.parallel.common import (
+    EvaluatorStats,
+    Ledger,
+    chunk_plan,
+    even_chunks,
+    failure_fitness_of,
+    guided_chunks,
+)
 from bolero_core.parallel.testing import BatchQuadraticTask, ProbeTask, QuadraticTask
 
 
@@ -157,3 +164,27 @@ def test_make_evaluator_picks_the_back_end():
         make_evaluator(task, workers=0)
     with pytest.raises(ParallelError, match="neither"):
         make_evaluator(task, dask="somewhere")
+
+
+def test_even_chunks_give_each_worker_one_chunk():
+    assert even_chunks(8, 2) == [4, 4]
+    assert even_chunks(17, 2) == [9, 8]
+    assert even_chunks(3, 4) == [1, 1, 1]
+    assert even_chunks(0, 2) == [0]
+    assert sum(even_chunks(61, 3)) == 61
+
+
+class _Prefers(BatchQuadraticTask):
+    def __init__(self, sizes):
+        super().__init__()
+        self.sizes = sizes
+
+    def chunk_sizes(self, candidates, workers):
+        return self.sizes
+
+
+def test_chunk_plan_asks_the_task_then_guides():
+    assert chunk_plan(QuadraticTask(), [1.0] * 12, 2) == 1  # no batch method
+    assert chunk_plan(BatchQuadraticTask(), [1.0] * 12, 2) == guided_chunks(12, 2)
+    assert chunk_plan(_Prefers([6, 6]), [1.0] * 12, 2) == [6, 6]
+    assert chunk_plan(_Prefers(None), [1.0] * 12, 2) == guided_chunks(12, 2)

@@ -53,6 +53,23 @@ def test_a_batch_task_gets_chunks_with_unchanged_results(tmp_path, batch, chunk_
     assert max(sizes) == {None: 3, 1: 1, 5: 5}[chunk_size]
 
 
+class _EvenChunks(BatchQuadraticTask):
+    """Prefers one chunk per worker (as the locomotion task does for closed-loop graphs)."""
+
+    def chunk_sizes(self, candidates, workers):
+        from bolero_core.parallel.common import even_chunks
+
+        return even_chunks(len(candidates), workers)
+
+
+def test_a_task_that_prefers_even_chunks_gets_them(tmp_path, batch):
+    candidates, seeds = batch
+    with ProcessPoolEvaluator(_EvenChunks(tmp_path), n_workers=2) as ev:
+        assert fitnesses(ev.map(candidates, seeds)) == expected(candidates, seeds)
+    sizes = sorted(int(n) for log in tmp_path.glob("batches-*.txt") for n in log.read_text().split())
+    assert sizes == [6, 6]
+
+
 def test_a_killed_worker_costs_only_time(tmp_path, batch):
     candidates, seeds = batch
     with ProcessPoolEvaluator(ProbeTask(tmp_path, block_on=5.0), n_workers=2) as ev:
