@@ -18,6 +18,14 @@ and the like), and x86-64 and AArch64 compute in IEEE double, without excess pre
 Where Python's :mod:`math` raises, the compiled step falls back to helpers that return the C
 result, so C's results are the reference there anyway.
 
+``fast=True`` (the ``"c_fast"`` back-end) gives up bit-identity for speed in one place:
+``POW`` with an exponent of 2 or -2 is a product (``x * x``, ``1 / (x * x)``) and ``POW`` with
+the base e (``2.718281828459045``) is ``exp``. In a CPG these are most of the time (the
+Gaussian kernels' ``x^2``, ``sigma^-2`` and ``e^y``). Each such value is within one or two
+units in the last place of ``pow``'s (relative 1e-15), so a graph's outputs stay within
+1e-12 of the compiled step's (tested on the CPG), but not bit for bit, and not c_bagel's
+numbers bit for bit either.
+
 The source holds only numbers and names the generator chose, never text from a graph file.
 The shared object lives in a private temporary folder of this process and is deleted at exit;
 nothing is loaded from a place another program could write to.
@@ -42,7 +50,7 @@ from .errors import BagelError
 from .nodetypes import EPSILON, SIGMOID_SLOPE
 from .plan import OpPlan, Plan, PortPlan
 
-__all__ = ["CCode", "CProgram", "generate_c_source", "c_compiler", "C_FLAGS"]
+__all__ = ["CCode", "CProgram", "generate_c_source", "c_compiler", "C_FLAGS", "FAST_E"]
 
 #: Flags that keep the compiled numbers IEEE-exact and equal to the Python back-ends'.
 C_FLAGS = ("-O2", "-fPIC", "-shared", "-std=c99", "-ffp-contract=off", "-fno-fast-math",
@@ -53,6 +61,9 @@ _SLOPE = repr(float(SIGMOID_SLOPE))
 _UNARY = {"SIN": "sin", "COS": "cos", "TAN": "tan", "ASIN": "asin", "ACOS": "acos",
           "TANH": "tanh", "SQRT": "_sqrt"}
 _BINARY = {"ATAN2": "atan2", "POW": "pow", "MOD": "fmod"}
+
+#: The base that ``fast=True`` computes ``POW`` of with ``exp`` (the double nearest e).
+FAST_E = 2.718281828459045
 
 # min and max as Python's builtins choose (first of equals, NaN as the comparisons make it),
 # c_bagel's median (Wirth's selection, as bagel.libm.c_median), sqrt and fabs as instructions
@@ -101,7 +112,13 @@ static double b_median(const double *values, size_t n) {
     if (n % 2 == 0) x = (x + b_select(a, n, n / 2 - 1)) / 2.0;
     return x;
 }
-"""
+static inline double b_fpow(double x, double y) {
+    if (y == 2.0) return x * x;
+    if (y == -2.0) return 1.0 / (x * x);
+    if (x == FAST_E) return exp(y);
+    return pow(x, y);
+}
+""".replace("FAST_E", repr(FAST_E))
 
 
 class _Gen(_MergeCode):
@@ -110,8 +127,9 @@ class _Gen(_MergeCode):
 
     abs_name = "_fabs"
 
-    def __init__(self, ops: list[OpPlan]) -> None:
+    def __init__(self, ops: list[OpPlan], fast: bool = False) -> None:
         self.ops = ops
+        self.binary = {**_BINARY, "POW": "b_fpow"} if fast else _BINARY
         self.lines: list[str] = []
         self.tmp = 0
 
@@ -145,8 +163,8 @@ class _Gen(_MergeCode):
             return f"_fabs({a[0]})"
         if kind in _UNARY:
             return f"{_UNARY[kind]}({a[0]})"
-        if kind in _BINARY:
-            return f"{_BINARY[kind]}({a[0]}, {a[1]})"
+        if kind in self.binary:
+            return f"{self.binary[kind]}({a[0]}, {a[1]})"
         if kind == ">0":
             return f"(({a[0]} > 0.0) ? {a[1]} : {a[2]})"
         if kind == "==0":
@@ -172,8 +190,8 @@ _SIGNATURE = ("void bagel_run(long n, long steps, const double *params, long n_p
               "double *outputs, long n_out, const long *out_slots)")
 
 
-def generate_c_source(plan: Plan) -> str:
-    """C source of ``bagel_run`` for ``plan``.
+def generate_c_source(plan: Plan, fast: bool = False) -> str:
+    """C source of ``bagel_run`` for ``plan`` (``fast``: see the module docstring).
 
     ``bagel_run(n, steps, params, n_params, values, n_slots, inputs, n_in, outputs, n_out,
     out_slots)`` runs ``steps`` steps of ``n`` instances: instance ``i`` reads its parameters
@@ -182,7 +200,7 @@ def generate_c_source(plan: Plan) -> str:
     n_in]`` and writes its outputs (the slots ``out_slots``) at ``outputs[(t * n + i) *
     n_out]``.
     """
-    body = _Gen(plan.live_ops()).body()
+    body = _Gen(plan.live_ops(), fast).body()
     lines = [_PRELUDE, _SIGNATURE + " {",
              "    for (long i = 0; i < n; i++) {",
              "        const double *T = params + i * n_params;",
@@ -251,8 +269,8 @@ class CCode:
         ``bagel_run`` (see :func:`generate_c_source`).
     """
 
-    def __init__(self, plan: Plan) -> None:
-        self.source = generate_c_source(plan)
+    def __init__(self, plan: Plan, fast: bool = False) -> None:
+        self.source = generate_c_source(plan, fast)
         self._lib = _compile(self.source)
         self.run = self._lib.bagel_run
         self.run.argtypes = [_L, _L, _P, _L, _P, _L, _P, _L, _P, _L, _P]

@@ -96,6 +96,12 @@ class Compiled:
 
         return self._get("c", CCode)
 
+    def c_fast(self):
+        """The :class:`bagel.codegen_c.CCode` with ``fast=True`` (the ``"c_fast"`` back-end)."""
+        from .codegen_c import CCode
+
+        return self._get("c_fast", lambda plan: CCode(plan, fast=True))
+
     def sequence(self):
         """The :class:`bagel.codegen_sequence.SequenceProgram` (graphs without externs)."""
         from .codegen_sequence import SequenceProgram

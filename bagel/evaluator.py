@@ -17,6 +17,11 @@ functions through :mod:`bagel.libm` everywhere):
     Generated C built with the system C compiler (:mod:`bagel.codegen_c`), one instance or
     a batch, the compiled single-instance numbers bit for bit; optional (needs ``cc``).
 
+``"c_fast"``
+    The same C with ``POW`` of the exponents 2 and -2 as products and of the base e as
+    ``exp``: outputs within 1e-12 of the compiled step's, not bit for bit (a CPG's batched
+    step about twice as fast as ``"c"``).
+
 Parameters of the graph (see :class:`bagel.ParameterView`) can be replaced after compiling
 with :meth:`GraphEvaluator.set_parameters`; a batched evaluator accepts one vector per instance, so
 a population of graphs with the same structure and different parameters runs as one batch
@@ -42,7 +47,7 @@ __all__ = ["GraphEvaluator", "Evaluator", "BACKENDS"]
 
 
 
-BACKENDS = ("interpreter", "compiled", "c")
+BACKENDS = ("interpreter", "compiled", "c", "c_fast")
 
 
 class GraphEvaluator:
@@ -54,7 +59,7 @@ class GraphEvaluator:
         A valid graph; it is copied, so later edits do not affect the evaluator.
     batch : int, optional
         Number of instances stepped together (values are then arrays of shape (batch,)).
-    backend : {"compiled", "interpreter", "c"}
+    backend : {"compiled", "interpreter", "c", "c_fast"}
         Implementation (see the module docstring).
     parameters : ParameterView, optional
         The parameter vector :meth:`set_parameters` takes (default: every parameter,
@@ -120,10 +125,11 @@ class GraphEvaluator:
             return _ArrayAdapter(Interpreter(self.graph, self.batch, self._table), n,
                                  self.batch is None)
         shared = self._shared
-        if self.backend == "c":
+        if self.backend in ("c", "c_fast"):
             from .codegen_c import CProgram
 
-            return CProgram(shared.plan, self.batch, self._table, shared.c())
+            code = shared.c() if self.backend == "c" else shared.c_fast()
+            return CProgram(shared.plan, self.batch, self._table, code)
         sequence = None if shared.has_extern else shared.sequence
         if self.batch is None:
             from .codegen_scalar import ScalarProgram
@@ -293,7 +299,7 @@ class GraphEvaluator:
         a = np.asarray(inputs, dtype=float)
         if a.ndim == 1 and self._n_in == 0:
             a = a.reshape(len(a), 0)
-        if self.backend in ("compiled", "c") and self._engine.can_run:
+        if self.backend in ("compiled", "c", "c_fast") and self._engine.can_run:
             n_in = self._n_in
             if self.batch is None:
                 if a.ndim != 2 or a.shape[1] != n_in:

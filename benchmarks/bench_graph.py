@@ -3,8 +3,10 @@
 The main workload is a chain of 1000 function nodes alternating PIPE and SIN (every weight
 0.9) between one INPUT and one OUTPUT node; the second is the shipped CPG controller
 (graphs/easy4_cpg.yml). All back-ends run in this one process, one after the other, on the
-same inputs. The optional C back-end (:mod:`bagel.codegen_c`, when a C compiler is found) is
-timed too: single instance and batched. The batched step runs twice: with the grouped code (the default,
+same inputs. The optional C back-ends (:mod:`bagel.codegen_c`, when a C compiler is found) are
+timed too, single instance and batched: ``c`` (bit for bit) and ``c_fast`` (pow of the
+exponents 2 and -2 and of the base e replaced; within 1e-12, the "max|diff|" column). The
+batched step runs twice: with the grouped code (the default,
 :mod:`bagel.codegen_grouped`) and with the per-node code (:mod:`bagel.codegen_batch`), the
 baseline of the "vs base" column; the single-instance rows are compared with the interpreter.
 The machine is shared and noisy, so only same-run ratios mean much, and the table is printed
@@ -156,6 +158,9 @@ def bench_workload(name: str, graph: bagel.Graph, steps: int, repeat: int,
     configs += [("compiled", b, True, "grouped") for b in BATCHES]
     if c_compiler() is not None:  # the optional C back-end (bagel.codegen_c)
         configs += [("c", None, False, "c")] + [("c", b, False, "c") for b in BATCHES]
+        # pow of the exponents +-2 and of the base e replaced: within 1e-12, not bit for bit
+        configs += [("c_fast", None, False, "c_fast")]
+        configs += [("c_fast", b, False, "c_fast") for b in BATCHES]
     results = []
     reference = None
     for backend, batch, run, generator in configs:
@@ -170,9 +175,9 @@ def bench_workload(name: str, graph: bagel.Graph, steps: int, repeat: int,
         diff = float(np.max(np.abs(last - reference), initial=0.0))
         target = target_us = None
         baseline = "interpreter"
-        if backend in ("compiled", "c") and not run:
+        if backend in ("compiled", "c", "c_fast") and not run:
             if batch is not None:
-                target = TARGET_BATCHED_NS if generator in ("grouped", "c") else None
+                target = TARGET_BATCHED_NS if generator in ("grouped", "c", "c_fast") else None
                 baseline = f"per-node {batch}"
             elif cpg:
                 target_us = TARGET_CPG_STEP_US

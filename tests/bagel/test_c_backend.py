@@ -121,3 +121,50 @@ def test_without_a_compiler_the_error_says_what_to_do(monkeypatch, tmp_path):
     with pytest.raises(bagel.BagelError, match="needs a C compiler"):
         graph.compile(backend="c")
     cc.clear_cache()
+
+
+def test_c_fast_keeps_the_cpg_within_1e_12_of_the_compiled_step():
+    """``c_fast`` replaces the CPG's pow calls (x^2, sigma^-2, e^y); a population of 32
+    perturbed CPGs over 3000 steps (30 s) stays within 1e-12, and differs somewhere."""
+    graph = bagel.load_graph(graphs_dir() / "easy4_cpg.yml")
+    declared = bagel.ParameterView(graph, declared_only=True)
+    rng = np.random.default_rng(5)
+    lo, hi = declared.lower, declared.upper
+    rows = []
+    for _ in range(32):
+        g = graph.copy()
+        bagel.ParameterView(g, declared_only=True).set(
+            np.clip(declared.get() + 0.05 * (hi - lo) * rng.standard_normal(lo.size), lo, hi))
+        rows.append(bagel.parameter_table(g))
+    xs = np.zeros((3000, 32, len(graph.input_names)))
+    ref, fast = graph.compile(batch=32), graph.compile(batch=32, backend="c_fast")
+    ref.set_parameters(np.array(rows))
+    fast.set_parameters(np.array(rows))
+    want, got = ref.run(xs), fast.run(xs)
+    assert np.abs(got - want).max() <= 1e-12
+    assert (got != want).any()  # it is not the exact back-end under another name
+    single = graph.compile(backend="c_fast")
+    np.testing.assert_allclose(_steps(single, xs[:100, 0]), graph.compile().run(xs[:100, 0]),
+                               rtol=0, atol=1e-12)
+
+
+def test_c_fast_pow_cases():
+    """The replaced cases and their edges, against the C library's pow."""
+    graph = bagel.Graph()
+    x = graph.add_node("INPUT", "x")
+    y = graph.add_node("INPUT", "y")
+    p = graph.add_node("POW", "p")
+    graph.add_edge(x.id, 0, p.id, 0)
+    graph.add_edge(y.id, 0, p.id, 1)
+    out = graph.add_node("OUTPUT", "out")
+    graph.add_edge(p.id, 0, out.id, 0)
+    e = float(np.e)
+    cases = [(3.0, 2.0), (-1.5, 2.0), (0.1, -2.0), (-0.0, -2.0), (np.inf, 2.0), (np.nan, 2.0),
+             (e, 0.5), (e, -3.2), (e, np.nan), (2.0, 0.5), (-8.0, 1.0 / 3.0), (0.0, 0.0)]
+    exact, fast = graph.compile(backend="c"), graph.compile(backend="c_fast")
+    for a, b in cases:
+        want, got = exact.step([a, b])[0], fast.step([a, b])[0]
+        same = got == want or (np.isnan(want) and np.isnan(got))
+        assert same or abs(got - want) <= 1e-15 * abs(want), (a, b)
+        if not (b in (2.0, -2.0) or a == e):  # the rest is pow itself
+            assert _bits(np.array([got])) == _bits(np.array([want]))
