@@ -35,8 +35,9 @@ class GraphController:
     ----------
     graph : Graph or str or Path
         The controller, or a graph file to load. A Graph is copied.
-    backend : {"compiled", "interpreter", "c"}
-        Evaluator back-end (``"c"``: about ten times faster per step, needs a C compiler).
+    backend : {"compiled", "interpreter", "c", "c_fast"}
+        Evaluator back-end (``"c"``: about ten times faster per step, needs a C compiler;
+        ``"c_fast"``: within 1e-12 instead of bit for bit, see :mod:`bagel.codegen_c`).
     search_path : list of str, optional
         Extra folders for sub-graph files when ``graph`` is a path.
     strict : bool
