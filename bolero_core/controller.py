@@ -47,6 +47,16 @@ __all__ = [
     "option_problem",
 ]
 
+def _offer_input_names(receiver: Any, environment: Environment) -> None:
+    """Tell a behaviour search (or behaviour) the names of the environment's outputs, when
+    the environment names them (``observation_names``) and the receiver can use them
+    (``set_input_names``): a graph then reads its inputs by name, not by position."""
+    names = getattr(environment, "observation_names", None)
+    offer = getattr(receiver, "set_input_names", None)
+    if names is not None and callable(offer):
+        offer(list(names))
+
+
 def run_episode(environment: Environment, behavior: Behavior, meta_parameter_keys=(),
                 meta_parameters=(), record_inputs: list | None = None,
                 record_outputs: list | None = None) -> np.ndarray:
@@ -239,6 +249,7 @@ class Controller:
 
     def _init_behavior_search(self) -> None:
         if self.behavior_search is not None:
+            _offer_input_names(self.behavior_search, self.environment)
             # the behaviour reads the environment's outputs and writes its inputs
             self.behavior_search.init(self.n_outputs, self.n_inputs)
 
@@ -436,6 +447,7 @@ class ContextualController(Controller):
 
     def _init_behavior_search(self) -> None:
         if self.behavior_search is not None:
+            _offer_input_names(self.behavior_search, self.environment)
             self.behavior_search.init(self.n_outputs, self.n_inputs,
                                       self.environment.get_num_context_dims())
 

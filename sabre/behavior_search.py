@@ -106,12 +106,26 @@ class SabreBehaviorSearch(BehaviorSearch):
 
     # --- BehaviorSearch --------------------------------------------------------------------
 
+    input_names: list[str] | None = None  # set_input_names; None: inputs by position
+
+    def set_input_names(self, names: Sequence[str]) -> None:
+        """The environment's output names: every individual reads its inputs by name
+        (a graph with sensor genes takes its observations from the whole vector)."""
+        self.input_names = list(names)
+
     def init(self, n_inputs: int, n_outputs: int) -> None:
         """Build the evolution and check the graph against the environment's sizes."""
         self.n_inputs, self.n_outputs = int(n_inputs), int(n_outputs)
         if self.sabre is None:
             self.sabre = Sabre(self.config, self._initial_graph)
-        graph_policy(self.sabre.template.graph).init(self.n_inputs, self.n_outputs)
+        self._policy(self.sabre.template.graph)
+
+    def _policy(self, graph: Any) -> GraphBehavior:
+        policy = graph_policy(graph)
+        if self.input_names is not None:
+            policy.set_input_names(self.input_names)
+        policy.init(self.n_inputs, self.n_outputs)
+        return policy
 
     def _require(self) -> Sabre:
         if self.sabre is None:
@@ -125,9 +139,7 @@ class SabreBehaviorSearch(BehaviorSearch):
             self._current = 0
 
     def _behavior(self, genome: Any) -> GraphBehavior:
-        policy = graph_policy(genome.graph)
-        policy.init(self.n_inputs, self.n_outputs)
-        return policy
+        return self._policy(genome.graph)
 
     def get_next_behavior(self) -> Behavior:
         """The next individual of the current generation, as a behaviour."""

@@ -207,3 +207,22 @@ def test_graph_files_are_found_next_to_the_config_then_as_given_then_shipped(tmp
     assert shipped.get_n_params() == GraphBehavior(DEFAULT).get_n_params()
     with pytest.raises(bagel.BagelError, match="nope.yml: no such graph file or shipped graph"):
         GraphBehavior("nope.yml", config_dir=str(tmp_path))
+
+
+def test_inputs_by_name_from_a_named_observation_vector(small):
+    b = GraphBehavior(small)
+    b.set_input_names(["time", "x", "roll"])
+    b.init(3, 2)
+    with pytest.raises(bagel.BagelError, match="names 3 outputs"):
+        b.init(1, 2)
+    b.set_inputs(np.array([7.0, 1.5, -3.0]))  # x is the middle entry
+    b.step()
+    out = np.zeros(2)
+    b.get_outputs(out)
+    assert out[0] == pytest.approx(2.0 * 1.5 + 0.5)
+    with pytest.raises(bagel.BagelError, match=r"shape \(3,\)"):
+        b.set_inputs(np.zeros(1))
+    restored = pickle.loads(pickle.dumps(b))  # the mapping survives a pickle
+    restored.set_inputs(np.array([0.0, 1.0, 0.0]))
+    with pytest.raises(bagel.BagelError, match="graph input 'x' is not among"):
+        GraphBehavior(small).set_input_names(["time", "xx"])

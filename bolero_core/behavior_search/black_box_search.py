@@ -74,8 +74,18 @@ def build_component(spec: Any, base: type, role: str, **defaults: Any) -> Any:
 class _BlackBoxMixin:
     """Behaviour handling shared by the plain and the contextual black-box search."""
 
+    input_names: list[str] | None = None
+
+    def set_input_names(self, names: Sequence[str]) -> None:
+        """The environment's output names, passed on to a behaviour that reads its inputs by
+        name (:meth:`bolero_core.representation.GraphBehavior.set_input_names`)."""
+        self.input_names = list(names)
+
     def _init_behavior(self, n_inputs: int, n_outputs: int) -> None:
         self.behavior = build_component(self.behavior, BlackBoxBehavior, "behaviour")
+        offer = getattr(self.behavior, "set_input_names", None)
+        if self.input_names is not None and callable(offer):
+            offer(self.input_names)
         self.behavior.init(n_inputs, n_outputs)
         self.behavior.set_meta_parameters(
             list(self.metaparameter_keys), list(self.metaparameter_values)

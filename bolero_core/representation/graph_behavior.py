@@ -85,6 +85,8 @@ class GraphBehavior(BlackBoxBehavior):
     """
 
     ignore_inputs = False  # the value of instances pickled before the option existed
+    source_names: list[str] | None = None  # set by set_input_names (instances pickled before)
+    _pick: list[int] | None = None
 
     def __init__(self, graph: Graph | str | os.PathLike | None = None,
                  parameters: str = "declared", clip: bool = False, backend: str = "compiled",
@@ -141,10 +143,34 @@ class GraphBehavior(BlackBoxBehavior):
         self._inputs, self._outputs = inputs, outputs
 
     # --------------------------------------------------------------- Behavior
+    def set_input_names(self, names: Sequence[str]) -> None:
+        """Read the graph's inputs by name from an environment that names its outputs.
+
+        The controller calls this when the environment has ``observation_names`` (the
+        locomotion environment's 43 observations): then :meth:`init` expects
+        ``len(names)`` inputs and :meth:`set_inputs` takes the whole observation vector and
+        gives each INPUT node the entry of its name, so a graph that reads ``yaw_rate`` and
+        ``roll`` runs in it. Without it the inputs are matched by position.
+
+        Raises
+        ------
+        BagelError
+            If a graph input is not among ``names``.
+        """
+        names = [str(n) for n in names]
+        index = {n: i for i, n in enumerate(names)}
+        missing = [n for n in self.input_names if n not in index]
+        if missing:
+            raise BagelError(f"graph input {missing[0]!r} is not among the environment's "
+                             f"outputs{did_you_mean(missing[0], names)}")
+        self.source_names = names
+        self._pick = [index[n] for n in self.input_names]
+
     def init(self, n_inputs: int, n_outputs: int) -> None:
         """Check that the environment's sizes match the graph's inputs and outputs.
 
-        With ``ignore_inputs`` only the outputs are checked.
+        With ``ignore_inputs`` only the outputs are checked; after
+        :meth:`set_input_names`, ``n_inputs`` must be the number of names.
 
         Raises
         ------
@@ -156,6 +182,12 @@ class GraphBehavior(BlackBoxBehavior):
             if n_outputs != len(self.output_names):
                 raise BagelError(f"the environment takes {n_outputs} actions, the graph has "
                                  f"{len(self.output_names)} outputs")
+            return
+        if self.source_names is not None:
+            if n_inputs != len(self.source_names) or n_outputs != len(self.output_names):
+                raise BagelError(f"the environment has {n_inputs} outputs and {n_outputs} "
+                                 f"inputs, but names {len(self.source_names)} outputs and the "
+                                 f"graph has {len(self.output_names)} outputs")
             return
         if n_inputs != len(self.input_names) or n_outputs != len(self.output_names):
             raise BagelError(f"the environment has {n_inputs} outputs and {n_outputs} inputs, "
@@ -189,11 +221,18 @@ class GraphBehavior(BlackBoxBehavior):
     def set_inputs(self, inputs: np.ndarray) -> None:
         """Give the graph its next input values, shape (n_inputs,), in graph order.
 
-        With ``ignore_inputs`` the values (any number) are ignored.
+        With ``ignore_inputs`` the values (any number) are ignored; after
+        :meth:`set_input_names`, the environment's whole output vector, picked by name.
         """
         if self.ignore_inputs:
             return
         x = np.asarray(inputs, dtype=float).reshape(-1)
+        if self._pick is not None:
+            if x.shape != (len(self.source_names),):
+                raise BagelError(f"expected inputs of shape ({len(self.source_names)},), "
+                                 f"got {x.shape}")
+            self._inputs[:] = x[self._pick]
+            return
         if x.shape != self._inputs.shape:
             raise BagelError(f"expected inputs of shape {self._inputs.shape}, got {x.shape}")
         self._inputs[:] = x
