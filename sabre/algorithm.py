@@ -31,7 +31,7 @@ from bolero_core.parallel.common import LazyBatch
 from .checkpoint import read_checkpoint, write_checkpoint
 from .config import SabreConfig, config_from_dict, load_config
 from .errors import SabreError
-from .genome import Genome, genome_graph, same_individual
+from .genome import Genome, edge_names, genome_graph, same_individual
 from .hooks import CallbackHook, CheckpointWriter, GenerationReport, RunHook
 from .innovation import InnovationRegistry
 from .niches import NicheSearch
@@ -163,6 +163,7 @@ class Sabre:
         self.callback = callback
         self.candidate = candidate or genome_graph
         self.hooks = list(hooks)
+        self.registry.mark_initial(edge_names(self.template.graph))
         self.toolbox = make_toolbox(self.config, self.registry)
         self.statistics = make_statistics()
         self.last_report: GenerationReport | None = None

@@ -25,11 +25,20 @@ class InnovationRegistry:
     ----------
     next_id : int
         The id the next new key gets.
+    initial_edges : frozenset of str
+        Names of the initial graph's edges (:meth:`mark_initial`; not part of a
+        checkpoint, the run sets it from its start graph): an edge that a removed node's
+        bridge recreates is the initial graph's gene again, not one SABRE added.
     """
 
     def __init__(self) -> None:
         self._ids: dict[Hashable, int] = {}
         self.next_id = 0
+        self.initial_edges: frozenset[str] = frozenset()
+
+    def mark_initial(self, edge_names: list[str]) -> None:
+        """Remember the initial graph's edges (see :attr:`initial_edges`)."""
+        self.initial_edges = frozenset(edge_names)
 
     def get(self, key: Hashable) -> int:
         """Return the id of ``key``, assigning the next free one on first sight."""

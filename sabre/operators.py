@@ -266,7 +266,10 @@ def mut_remove_node(genome: Genome, rng: np.random.Generator, registry: Innovati
     g.edges[position:position] = bridges
     if bridges:
         names = edge_names(g)
-        genome.added_edges.update(names[position:position + len(bridges)])
+        # a bridge that recreates an edge of the initial graph (the one this node split) is
+        # that gene again, protected as before the split
+        genome.added_edges.update(name for name in names[position:position + len(bridges)]
+                                  if name not in registry.initial_edges)
     genome.sync(registry)
     return True
 

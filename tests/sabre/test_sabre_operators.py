@@ -126,6 +126,20 @@ def test_protected_initial_genes_are_not_removed_or_retyped():
     assert "mix" in genome.node_innovation
 
 
+def test_an_initial_edge_split_and_bridged_back_stays_protected():
+    """add_node splits an initial edge, remove_node bridges it back: the edge is the initial
+    graph's gene again, so remove_edge (protect_initial) cannot take it."""
+    registry = InnovationRegistry()
+    genome = genome_of(small_network(), registry)
+    initial = edge_names(genome.graph)
+    registry.mark_initial(initial)
+    assert mut_add_node(genome, np.random.default_rng(0), registry, CONFIG)
+    assert mut_remove_node(genome, np.random.default_rng(0), registry, CONFIG)
+    assert sorted(edge_names(genome.graph)) == sorted(initial)
+    assert not genome.added_edges and not genome.added_nodes
+    assert not mut_remove_edge(genome, np.random.default_rng(0), registry, CONFIG)
+
+
 def test_add_edge_without_recurrence_keeps_the_graph_acyclic():
     cfg = config_from_dict({"max_evaluations": 10, "structure": {"allow_recurrent": False}})
     registry = InnovationRegistry()
