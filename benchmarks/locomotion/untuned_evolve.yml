@@ -1,12 +1,14 @@
 # From an untuned CPG to a walk (issue 16, item 3; docs/results.md, "From an untuned CPG"):
 #
-#   nice -n 10 bolero evolve --config benchmarks/locomotion/untuned_evolve.yml --seed 0
+#   bolero evolve --config benchmarks/locomotion/untuned_evolve.yml --seed 0
 #
 # SABRE's noise-aware search (search: cma_niches) in fixed-structure mode, sep-CMA-ES on
 # the 153 declared parameters of graphs/easy4_untuned.yml (what `bolero graph new cpg`
 # writes: it stands still), under the `walk` objective (docs/locomotion.md, Objectives: the
-# paper's fitness with the distance cap scaled to the episode plus a shortfall below
-# 0.3 m/s), 10 s episodes, for at most 15 minutes of wall time.
+# paper's fitness with the distance cap scaled to the episode, a shortfall below 0.3 m/s and
+# 10 per rad of heading change), 10 s episodes, for at most 15 minutes of wall time.
+# Measured (docs/results.md, "From an untuned CPG"): 5 of 5 seeds walk over 30 s within
+# 1.1 to 3.6 minutes; the final best walks over 30 s in 4 of 5.
 BehaviorSearch:
   type: sabre_behavior_search
   initial_graph: easy4_untuned.yml
