@@ -20,7 +20,7 @@ functions through :mod:`bagel.libm` everywhere):
 ``"c_fast"``
     The same C with ``POW`` of the exponents 2 and -2 as products and of the base e as
     ``exp``: outputs within 1e-12 of the compiled step's, not bit for bit (a CPG's batched
-    step about twice as fast as ``"c"``).
+    step about 1.5 times as fast as ``"c"``; a single instance slower than ``"c"``).
 
 Parameters of the graph (see :class:`bagel.ParameterView`) can be replaced after compiling
 with :meth:`GraphEvaluator.set_parameters`; a batched evaluator accepts one vector per instance, so
