@@ -39,3 +39,13 @@ def test_default_run_walks_at_a_quarter_metre_per_second(default_run):
     out, _, _ = default_run
     best = json.loads((out / "summary.json").read_text())["best_metrics"]
     assert not best["collided"] and best["mean_speed"] >= 0.25
+
+
+@pytest.mark.slow
+def test_default_run_rescores_at_least_15_percent_below_its_start(default_run):
+    """Issue 16, item 5: on held-out episodes, never used in selection (measured: 15.5 %,
+    0.274 m/s; docs/evolve.md, "A measured default run")."""
+    out, _, _ = default_run
+    rescored = json.loads((out / "summary.json").read_text())["rescored"]
+    assert rescored["improvement"] >= 0.15
+    assert not rescored["best"]["collided"] and rescored["best"]["mean_speed"] >= 0.25

@@ -170,7 +170,9 @@ def test_errors_are_one_line(cli, tmp_path):
 def test_default_configuration():
     cfg = load_evolve_config()
     assert cfg.time_limit == 5 and cfg.sabre.initial_graph == "easy4_cpg.yml"
-    assert cfg.sabre.max_evaluations == 1000 and cfg.env.max_time_ms == 10000
+    assert cfg.sabre.max_evaluations == 1250 and cfg.env.max_time_ms == 10000
+    # the noise-aware search on 2 perturbed episodes per candidate (docs/evolve.md)
+    assert cfg.sabre.search == "cma_niches" and cfg.sabre.evaluation.episodes == 2
     over = cfg.with_overrides(max_evaluations=7, seed=3, time_limit=0)
     assert over.sabre.max_evaluations == 7 and over.seed == 3 and over.time_limit is None
 
