@@ -4,7 +4,7 @@ One run, every row measured in it (the machine is shared and noisy):
 
 - **evolve**: ``bolero evolve``'s own run (the embedded default configuration, a fixed
   seed, ``--evaluations`` evaluations) on a pool of ``--workers`` processes. Its rate is
-  the simulated seconds it really simulated (each evaluation's ``duration_s``: colliding
+  the simulated seconds it really simulated (each episode's duration: colliding
   children stop early) per second of the generation loop (:meth:`sabre.Sabre.run`).
 - **raw physics**: one persistent ``mujoco.rollout.Rollout`` of ``--workers`` threads
   simulating the same episodes (the same number of physics steps each) under the default
@@ -101,9 +101,19 @@ class Timers:
 
 
 def episode_steps(folder: Path, timestep: float) -> np.ndarray:
-    """Physics steps each evaluation of a run simulated (from ``fitness_log.csv``)."""
+    """Physics steps of every episode a run simulated (from ``fitness_log.csv``): an
+    evaluation of K episodes (noise-aware evaluation) logs each episode's ``ep<k>_duration_s``,
+    and its ``duration_s`` is their mean, so each episode counts on its own."""
+    steps = []
     with open(folder / "fitness_log.csv", newline="") as f:
-        return np.array([int(round(float(r["duration_s"]) / timestep)) for r in csv.DictReader(f)])
+        reader = csv.DictReader(f)
+        per_episode = sorted((c for c in reader.fieldnames or ()
+                              if c.startswith("ep") and c.endswith("_duration_s")),
+                             key=lambda c: int(c[2:].split("_")[0]))
+        for row in reader:
+            cols = [c for c in per_episode if row[c] not in ("", None)] or ["duration_s"]
+            steps.extend(int(round(float(row[c]) / timestep)) for c in cols)
+    return np.array(steps)
 
 
 def evolve_once(folder: Path, evaluations: int, seed: int, workers: int | None,
