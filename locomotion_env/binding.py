@@ -33,7 +33,7 @@ from bagel.errors import did_you_mean
 from .errors import ControllerError
 from .robot import RobotModel
 
-__all__ = ["OpenLoop", "BoundController", "GraphBinding", "OpenLoopBinding", "bind_controller",
+__all__ = ["OpenLoop", "open_loop_inputs", "BoundController", "GraphBinding", "OpenLoopBinding", "bind_controller",
            "is_graph", "load_graph", "targets_from"]
 
 
@@ -99,6 +99,11 @@ def targets_from(value: Any, robot: RobotModel, what: str, n: int | None = None)
     if arr.shape != shape:
         raise ControllerError(f"{what}: expected targets of shape {shape}, got {arr.shape}")
     return arr
+
+
+def open_loop_inputs(input_names) -> bool:
+    """True when a graph with these INPUT names is open loop (it reads at most ``time``)."""
+    return set(input_names) <= {"time"}
 
 
 class BoundController:
@@ -167,7 +172,7 @@ class GraphBinding(BoundController):
             seen.add(name)
         self.in_idx = np.array([obs_index[n] for n in inputs], dtype=np.intp)
         self.out_idx = np.array([act_index[n] for n in outputs], dtype=np.intp)
-        self.open_loop = set(inputs) <= {"time"}
+        self.open_loop = open_loop_inputs(inputs)
         self.uses_time = "time" in inputs
         self._ev = None
         self.key = None

@@ -33,7 +33,14 @@ from bolero_core.parallel.common import even_chunks
 from bolero_core.parallel.packing import PackedGraph
 
 from .batching import control_source, control_sources, population_sources
-from .binding import BoundController, GraphBinding, bind_controller, is_graph, load_graph
+from .binding import (
+    BoundController,
+    GraphBinding,
+    bind_controller,
+    is_graph,
+    load_graph,
+    open_loop_inputs,
+)
 from .closed_loop import (
     ClosedLoopRunner,
     GraphFault,
@@ -201,7 +208,7 @@ def _reads_sensors(candidate: Any) -> bool:
     graph = candidate.template if isinstance(candidate, PackedGraph) else candidate
     if not isinstance(graph, bagel.Graph):
         return False
-    return not set(graph.input_names) <= {"time"}
+    return not open_loop_inputs(graph.input_names)
 
 
 class LocomotionTask:
