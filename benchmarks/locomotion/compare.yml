@@ -6,14 +6,15 @@
 #
 # Equal budget: every method scores a candidate on the same 2 perturbed episodes (0.05 rad of
 # start-pose noise per joint, common random numbers: every candidate of a generation sees the
-# same 2 draws), so 160 evaluations are 320 episodes for each method. SABRE's validation
+# same 2 draws), so 1250 evaluations are 2500 episodes for each method. SABRE's validation
 # evaluations of its niche means, and CMA-ES's final evaluation of its mean, count against the
 # budget. The best of each cell is re-scored on the held-out draws, which no search sees.
-# The budget is what the shared 2-core machine allowed: 12 to 25 minutes per cell at a load of
-# 14 to 25, 15 cells (results: docs/results.md, Locomotion). A finished cell is kept, so an
+# The budget is `bolero evolve`'s default (1250 evaluations): about 9 minutes per cell on one
+# core of an idle machine, about 75 minutes for the 15 cells with --workers 2 (results:
+# docs/results.md, Locomotion; an earlier run used `budget: 160`). A finished cell is kept, so an
 # interrupted run continues where it stopped.
 seeds: 5
-budget: 160                   # evaluations of 2 episodes each
+budget: 1250                  # evaluations of 2 episodes each, as bolero evolve's default
 population: 16                # as bolero evolve's default
 sigma: 0.002                  # the tuned gait sits in a fitness valley about 1e-3 of each range wide
 problems:
@@ -26,7 +27,7 @@ methods:
     kind: sabre
     sabre:
       search: cma_niches
-      niches.trial_generations: 3   # about 9 generations: a new structure every 3
+      niches.trial_generations: 5   # as bolero evolve's default: a new structure every 5 generations
       evaluation: {episodes: 2, aggregate: mean, perturbations: {start_pose_noise: 0.05}}
   sabre_fixed:                # parameters only: one niche of 16 samples (sep-CMA-ES)
     kind: sabre_fixed
