@@ -264,6 +264,10 @@ class NicheConfig:
         low=2, **_POPULATION_LIMIT)
     trial_generations: int = _opt(
         5, "generations a niche runs before it is compared with the best one", low=1)
+    trial_popsize: int | None = _opt(
+        None, "samples per generation of a niche on trial (a new structure); the best niche "
+        "gets the rest of population_size; null: every niche gets popsize", low=2,
+        **_POPULATION_LIMIT)
     diagonal: bool = _opt(True, "separable CMA-ES (a diagonal covariance); false: full")
 
 
@@ -322,6 +326,12 @@ def _cross_check(cfg: SabreConfig) -> None:
         raise SabreConfigError(f"population_size {cfg.population_size} gives fewer than 2 "
                                f"samples to each of {n.max_niches} niches",
                                key="niches.max_niches", file=cfg.source)
+    if (cfg.search == "cma_niches" and not cfg.fixed_structure and n.trial_popsize is not None
+            and cfg.population_size - n.trial_popsize * (n.max_niches - 1) < 2):
+        raise SabreConfigError(f"population_size {cfg.population_size} leaves fewer than 2 "
+                               f"samples to the best niche beside {n.max_niches - 1} trial "
+                               f"niches of {n.trial_popsize}", key="niches.trial_popsize",
+                               file=cfg.source)
     if cfg.max_evaluations is None and cfg.max_generations is None and cfg.target_fitness is None:
         raise SabreConfigError("the run has no stop criterion: set max_evaluations, "
                                "max_generations or target_fitness", key="max_evaluations",

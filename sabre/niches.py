@@ -12,8 +12,11 @@ of its samples, which filters the noise.
   ``perturbation.sigma_init``.
 - **Budget.** Every niche draws ``niches.popsize`` samples per generation (default
   ``population_size // max_niches``; one niche of ``population_size`` in fixed-structure
-  mode). Every sample of a generation gets the generation's seed (common random numbers:
-  the same K episodes for all of them).
+  mode). With ``niches.trial_popsize`` set, a niche on trial (a new structure) draws that
+  many and the best niche the rest of ``population_size``; a trial niche that wins its
+  competition is *promoted*: refounded from its mean with its adapted steps and its
+  validation record, at the best niche's sample count. Every sample of a generation gets
+  the generation's seed (common random numbers: the same K episodes for all of them).
 - **Validation, and the best.** Each generation also evaluates every niche's distribution
   mean on the run's *validation* seed (:func:`validation_seed`), the same draws throughout
   the run. A niche's score is the mean validation fitness of its last
@@ -230,10 +233,18 @@ class NicheSearch:
 
     @staticmethod
     def popsize(config: Any) -> int:
-        """Samples per niche and generation."""
+        """Samples per generation of the first (and the best) niche."""
+        n = config.niches
         if config.fixed_structure:
-            return config.niches.popsize or config.population_size
-        return config.niches.popsize or max(2, config.population_size // config.niches.max_niches)
+            return n.popsize or config.population_size
+        if n.trial_popsize is not None:
+            return config.population_size - n.trial_popsize * (n.max_niches - 1)
+        return n.popsize or max(2, config.population_size // n.max_niches)
+
+    @classmethod
+    def trial_popsize(cls, config: Any) -> int:
+        """Samples per generation of a niche founded by a structural mutation."""
+        return config.niches.trial_popsize or cls.popsize(config)
 
     @staticmethod
     def max_niches(config: Any) -> int:
@@ -241,7 +252,8 @@ class NicheSearch:
 
     # --- generations ------------------------------------------------------------------------
 
-    def _found(self, sabre: Any, template: Genome, parent: Niche | None) -> Niche:
+    def _found(self, sabre: Any, template: Genome, parent: Niche | None,
+               popsize: int | None = None) -> Niche:
         cfg = sabre.config
         stds = None
         sigma0 = cfg.perturbation.sigma_init
@@ -256,7 +268,8 @@ class NicheSearch:
         niche = Niche(self.next_key, template, sabre.generation,
                       None if parent is None else parent.key,
                       niche_seed(cfg.seed, self.next_key), float(sigma0), stds,
-                      self.popsize(cfg))
+                      popsize or (self.popsize(cfg) if parent is None
+                                  else self.trial_popsize(cfg)))
         self.next_key += 1
         self.niches.append(niche)
         return niche
@@ -279,11 +292,14 @@ class NicheSearch:
         diagonal = cfg.niches.diagonal
         if not self.niches:
             self._found(sabre, sabre.template, None)
-        elif len(self.niches) < self.max_niches(cfg):
-            parent = self.best_niche(cfg.niches.trial_generations)
-            made = found_structure(parent.mean_genome(diagonal), sabre.rng, sabre.registry, cfg)
-            if made is not None:
-                self._found(sabre, made[0], parent)
+        else:
+            self._promote(sabre)
+            if len(self.niches) < self.max_niches(cfg):
+                parent = self.best_niche(cfg.niches.trial_generations)
+                made = found_structure(parent.mean_genome(diagonal), sabre.rng, sabre.registry,
+                                       cfg)
+                if made is not None:
+                    self._found(sabre, made[0], parent)
         out: list[Genome] = []
         self.roles = []
         for niche in self.niches:
@@ -297,6 +313,20 @@ class NicheSearch:
             g.uid = sabre._new_uid()
             g.born = sabre.generation
         return out
+
+    def _promote(self, sabre: Any) -> None:
+        """With ``trial_popsize``: once no niche has the best niche's sample count (the
+        incumbent lost its competition), refound the best niche at that count, from its
+        mean with its adapted steps, keeping its validation record."""
+        cfg = sabre.config
+        full = self.popsize(cfg)
+        if cfg.niches.trial_popsize is None or any(n.popsize == full for n in self.niches):
+            return
+        old = self.best_niche(cfg.niches.trial_generations)
+        diagonal = cfg.niches.diagonal
+        new = self._found(sabre, old.mean_genome(diagonal), old, popsize=full)
+        new.created, new.validation = old.created, dict(old.validation)
+        self.niches = [new if n is old else n for n in self.niches if n is not new]
 
     def seeds(self, sabre: Any) -> list[int]:
         """Evaluation seeds of the pending genomes: the generation's, or the validation one."""

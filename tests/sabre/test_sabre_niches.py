@@ -137,6 +137,28 @@ def test_fixed_structure_is_one_niche_and_full_mode_founds_new_structure():
         assert child.sigma0 != pytest.approx(0.1)
 
 
+def test_trial_niches_draw_few_samples_and_a_winner_is_promoted():
+    task = NoisySignal(noise=0.01)
+    counts: list[list[int]] = []
+
+    class Counting(InProcessEvaluator):
+        def map(self, candidates, seeds):
+            counts.append(sorted(n.popsize for n in s.niches.niches))
+            return super().map(candidates, seeds)
+
+    s = Sabre(settings("cma_niches", 1, max_evaluations=600, operators={"add_kernel": 1.0},
+                       niches={"trial_popsize": 4, "trial_generations": 2}), start_pattern(1))
+    s.run(Counting(task))
+    # the best niche draws 16 - 4 = 12 samples, a niche on trial 4
+    assert counts[0] == [12] and set(map(tuple, counts[1:])) <= {(4, 12), (12,)}
+    assert all(sum(c) + len(c) <= 18 for c in counts)
+    # a trial niche won at least once: its promoted copy has a parent and 12 samples
+    best = s.niches.best_niche(2)
+    promoted = [n for n in s.niches.niches if n.popsize == 12 and n.parent is not None]
+    assert promoted, [(n.key, n.parent, n.popsize) for n in s.niches.niches]
+    assert best.popsize == 12
+
+
 class ChunkedThreads(Evaluator):
     """Evaluates pickled copies of the task on threads, in ``workers`` chunks, last first."""
 
@@ -207,6 +229,23 @@ def test_interrupted_and_resumed_run_is_bit_identical(tmp_path):
     assert reference.niches.next_key > 1  # the run founded niches across the resume
 
 
+def test_trial_popsize_run_resumes_bit_identically(tmp_path):
+    task = NoisySignal(noise=0.02)
+    path = tmp_path / "run.ckpt"
+    cfg = settings("cma_niches", 2, max_generations=14, max_evaluations=None,
+                   operators={"add_kernel": 1.0}, checkpoint={"path": str(path)},
+                   niches={"trial_generations": 2, "trial_popsize": 4})
+    reference = Sabre({**cfg, "checkpoint": {"path": None}}, start_pattern(1))
+    reference.run(InProcessEvaluator(task))
+    interrupted = Sabre(cfg, start_pattern(1))
+    with pytest.raises(Interrupt):
+        interrupted.run(DiesAt(task, call=9))
+    resumed = Sabre.from_checkpoint(path)
+    resumed.run(InProcessEvaluator(task))
+    assert state_summary(resumed) == state_summary(reference)
+    assert niche_summary(resumed) == niche_summary(reference)
+
+
 def test_checkpoint_between_ask_and_tell_resumes_exactly(tmp_path):
     task = NoisySignal(noise=0.02)
     cfg = settings("cma_niches", 4, max_generations=6, max_evaluations=None,
@@ -230,6 +269,8 @@ def test_checkpoint_between_ask_and_tell_resumes_exactly(tmp_path):
     ("search: cma_niches\npopulation_size: 6\nniches:\n  max_niches: 4\n", 4,
      "niches.max_niches"),
     ("niches:\n  diagonal: yes please\n", 2, "niches.diagonal"),
+    ("search: cma_niches\npopulation_size: 8\nniches:\n  trial_popsize: 7\n", 4,
+     "niches.trial_popsize"),
 ])
 def test_config_errors_name_file_line_and_key(tmp_path, text, line, key):
     path = tmp_path / "sabre.yml"
