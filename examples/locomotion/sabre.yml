@@ -97,6 +97,7 @@ niches:                       # search: cma_niches only (docs/sabre.md, The nois
   max_niches: 2               # niches at a time (1 with fixed_structure)
   popsize: null               # samples per niche and generation; null: population_size // max_niches
   trial_generations: 5        # generations before a niche is compared with the best one
+  trial_popsize: null         # samples of a niche on trial; the best gets the rest; null: popsize each
   diagonal: true              # separable CMA-ES; false: full covariance
 
 checkpoint:
