@@ -269,6 +269,8 @@ class NicheConfig:
         "gets the rest of population_size; null: every niche gets popsize", low=2,
         **_POPULATION_LIMIT)
     diagonal: bool = _opt(True, "separable CMA-ES (a diagonal covariance); false: full")
+    active: bool = _opt(True, "active CMA-ES (pycma's CMA_active: also a negative update from "
+                        "the worst samples); false: positive updates only")
 
 
 @dataclass

@@ -103,6 +103,9 @@ class Niche:
         Initial per-parameter multipliers of ``sigma0`` (None: all 1).
     popsize : int
         Samples per generation.
+    active : bool
+        Active CMA-ES (pycma's ``CMA_active``: also a negative update from the worst
+        samples).
     tells : list of list of float
         The fitness values told, one list per generation, in sampling order.
     validation : dict
@@ -119,6 +122,7 @@ class Niche:
     sigma0: float
     stds: list[float] | None
     popsize: int
+    active: bool = True
     tells: list[list[float]] = field(default_factory=list)
     validation: dict[int, float] = field(default_factory=dict)
     asked: bool = False
@@ -135,6 +139,7 @@ class Niche:
             opts = {"popsize": self.popsize, "randn": _Randn(np.random.default_rng(self.seed)),
                     "seed": np.nan, "verbose": -9, "verb_log": 0, "verb_disp": 0,
                     "bounds": [0.0, 1.0], "CMA_diagonal": bool(diagonal),
+                    "CMA_active": bool(self.active),
                     "maxiter": np.inf, "tolconditioncov": np.inf}
             if self.stds is not None:
                 opts["CMA_stds"] = list(self.stds)
@@ -269,7 +274,7 @@ class NicheSearch:
                       None if parent is None else parent.key,
                       niche_seed(cfg.seed, self.next_key), float(sigma0), stds,
                       popsize or (self.popsize(cfg) if parent is None
-                                  else self.trial_popsize(cfg)))
+                                  else self.trial_popsize(cfg)), cfg.niches.active)
         self.next_key += 1
         self.niches.append(niche)
         return niche
@@ -399,7 +404,7 @@ class NicheSearch:
                 "created": int(n.created), "parent": n.parent, "seed": int(n.seed),
                 "sigma0": float(n.sigma0),
                 "stds": None if n.stds is None else [float(s) for s in n.stds],
-                "popsize": int(n.popsize), "tells": [[float(f) for f in t] for t in n.tells],
+                "popsize": int(n.popsize), "active": bool(n.active), "tells": [[float(f) for f in t] for t in n.tells],
                 "validation": [[int(g), float(f)] for g, f in sorted(n.validation.items())],
                 "asked": bool(n.asked)} for n in self.niches],
         }
@@ -424,6 +429,7 @@ class NicheSearch:
                 stds=None if stds is None else [float(check(s, f"{where}.stds", float, int))
                                                 for s in stds],
                 popsize=get("popsize", int),
+                active=check(entry.get("active", True), f"{where}.active", bool),
                 tells=[[float(check(f, f"{where}.tells", float, int))
                         for f in check(t, f"{where}.tells", list)]
                        for t in get("tells", list)],

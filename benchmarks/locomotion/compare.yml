@@ -39,6 +39,12 @@ methods:
     options:
       best: mean
       evaluation: {episodes: 2, aggregate: mean, perturbations: {start_pose_noise: 0.05}}
+  sabre_passive:              # as sabre, but CMA-ES without active (negative) updates, as cmaes
+    kind: sabre
+    sabre:
+      search: cma_niches
+      niches.active: false
+      evaluation: {episodes: 2, aggregate: mean, perturbations: {start_pose_noise: 0.05}}
 held_out:                     # never used in selection
   episodes: 5
   aggregate: median

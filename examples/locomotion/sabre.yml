@@ -99,6 +99,7 @@ niches:                       # search: cma_niches only (docs/sabre.md, The nois
   trial_generations: 5        # generations before a niche is compared with the best one
   trial_popsize: null         # samples of a niche on trial; the best gets the rest; null: popsize each
   diagonal: true              # separable CMA-ES; false: full covariance
+  active: true                # active CMA-ES (negative updates too); false: positive only
 
 checkpoint:
   path: null                  # e.g. runs/sabre.ckpt; written atomically after every generation

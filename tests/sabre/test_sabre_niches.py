@@ -229,6 +229,24 @@ def test_interrupted_and_resumed_run_is_bit_identical(tmp_path):
     assert reference.niches.next_key > 1  # the run founded niches across the resume
 
 
+def test_active_switch_reaches_pycma_and_survives_a_checkpoint(tmp_path):
+    task = NoisyEllipsoid(noise=0.5)
+    runs = {}
+    for active in (True, False):
+        path = tmp_path / f"{active}.ckpt"
+        s = Sabre(settings("cma_niches", 0, fixed_structure=True, max_generations=4,
+                           max_evaluations=None, niches={"active": active},
+                           checkpoint={"path": str(path)}), start_pattern(2))
+        s.run(InProcessEvaluator(task))
+        (niche,) = s.niches.niches
+        assert niche.active is active
+        assert bool(niche.strategy(True).opts["CMA_active"]) is active
+        (again,) = Sabre.from_checkpoint(path).niches.niches
+        assert again.active is active
+        runs[active] = niche_summary(s)
+    assert runs[True] != runs[False]
+
+
 def test_trial_popsize_run_resumes_bit_identically(tmp_path):
     task = NoisySignal(noise=0.02)
     path = tmp_path / "run.ckpt"
