@@ -4,12 +4,18 @@
 # (2026-12-13 under mujoco 4.0.1, where it scored 8.442; the overall best of that run;
 # docs/results.md#locomotion).
 # Figures below measured under mujoco 4.1.0 (2026-12-17; bolero eval easy4_evolved.yml and
-# bolero eval easy4_evolved.yml --robust 5); another MuJoCo release moves them.
+# bolero eval easy4_evolved.yml --robust 5 / --robust 20); another MuJoCo release moves them.
+# It is still the overall best: no search of issue 16 (docs/results.md, Locomotion) found a
+# gait that scores lower over 30 s (the best of them, CMA-ES seed 0 at 1250 evaluations,
+# scores 12.65 at 0.252 m/s, 12.62 median over the 20 noisy starts below).
 # 30 s episode: paper fitness 9.103 (f_s 8.357, f_t1 0.567, f_t2 0.924; the default gait
 # scores 16.858), mean forward speed 0.281 m/s, 8.18 m in 30 s, 5.41 m in 20 s, no collision.
 # Robustness (30 s each, no collision in any): ground friction 0.7 -> 0.289 m/s, fitness 8.91;
 # friction 0.9 -> 0.280 m/s, 8.57; torso +10 % -> 0.272 m/s, 15.33; 5 start poses with 0.05 rad
-# of noise per joint (seeds 1 to 5) -> 0.271 to 0.284 m/s, fitness 8.83 to 11.46.
+# of noise per joint (seeds 1 to 5) -> 0.271 to 0.284 m/s, fitness 8.83 to 11.46; re-scored on
+# 20 noisy start poses (seeds 1 to 20, never used in selection) -> 0.271 to 0.288 m/s (median
+# 0.284), fitness 8.58 / 9.67 / 12.29 (min / median / max), no collision; the default gait
+# easy4_cpg.yml there: 0.273 to 0.279 m/s, 15.14 / 18.48 / 19.45.
 # Replay: bolero replay easy4_evolved.yml --video walk.mp4
 nodes:
 - id: 1
