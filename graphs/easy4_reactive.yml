@@ -10,8 +10,8 @@
 # Made in two steps: the gains and signs chosen by hand on a small grid (seeds 0-2, 10-13 and
 # 100-105 of 15 to 30 s episodes), then all 177 declared parameters (pattern and feedback) tuned
 # with SABRE's noise-aware search (search: cma_niches, fixed structure, sigma_init 0.004,
-# population 12, 2 episodes per evaluation with 0.05 rad of start-pose noise, Fitness: straight
-# (then 10 per rad of heading at any episode length), 20 s episodes with 2 N s pushes; run seed 7, 273 evaluations, the incumbent after generation 20).
+# population 12, 2 episodes per evaluation with 0.05 rad of start-pose noise, Fitness: straight,
+# 20 s episodes with 2 N s pushes; run seed 7, 273 evaluations, the incumbent after generation 20).
 # Figures below measured under mujoco 4.1.0 (2026-12-17; bolero eval easy4_reactive.yml
 # --fitness straight; seeds 200-209 and 300-302 were never used in selection).
 # 30 s episode: paper fitness 20.277 (f_s 19.583, f_t1 0.525, f_t2 0.863; easy4_evolved.yml

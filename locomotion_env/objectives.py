@@ -18,27 +18,23 @@ failed evaluation scores ``FAILURE_FITNESS`` and a collision at ``t_ms`` scores
         f = f_s + 0.5 (f_t1' + f_t2) + f_speed + f_heading
         f_t1'     = (theta + rho) / (min(p_x, v* T) + 0.1)   (eq. 2, cap v* T instead of 3 m)
         f_speed   = 100 * max(0, 1 - v / v*)
-        f_heading = W_h (T_h / T) |heading|
+        f_heading = W_h |heading|
 
     with ``v* = WALK_TARGET_SPEED`` (0.3 m/s), ``T`` the scored window (s), ``v`` the
-    mean forward speed over it (m/s; ``f_speed = 100`` when it is undefined),
-    ``W_h = STRAIGHT_HEADING_WEIGHT`` (10 per rad) and ``T_h = HEADING_WINDOW_S`` (29 s,
-    the paper's scored window). Standing still costs 100 points of ``f_speed``, as it
-    costs 100 % of slip; at or above ``v*`` the term is 0. The heading term is there
-    because the speed is measured along the world x axis: open-loop gaits selected on
-    10 s without it turned 1.7 to 2.4 rad in 30 s and so lost their forward speed over
-    the longer episode (docs/results.md, "From an untuned CPG"). It charges the turn
-    *rate*: an open-loop gait turns about steadily, so a 10 s episode sees a third of
-    its 30 s turn, and with the weight unscaled a gait that turned 1 rad in 30 s still won
-    its 10 s selection.
+    mean forward speed over it (m/s; ``f_speed = 100`` when it is undefined) and
+    ``W_h = STRAIGHT_HEADING_WEIGHT`` (10 per rad). Standing still costs 100 points of
+    ``f_speed``, as it costs 100 % of slip; at or above ``v*`` the term is 0. The
+    heading term is there because the speed is measured along the world x axis: open-loop
+    gaits selected on 10 s without it turned 1.7 to 2.4 rad in 30 s and so lost their
+    forward speed over the longer episode (docs/results.md, "From an untuned CPG").
 
 ``straight``
     The paper's fitness plus the heading change and the sideways drift (issue 17)::
 
-        f = f_paper + W_h (T_h / T) |heading| + W_y |lateral_deviation|
+        f = f_paper + W_h |heading| + W_y |lateral_deviation|
 
-    with the heading term as ``walk``'s (10 per rad over a 29 s scored window) and
-    ``W_y = STRAIGHT_LATERAL_WEIGHT`` (10 per m over the whole episode). A 30 s gait
+    with ``W_h = STRAIGHT_HEADING_WEIGHT`` (10 per rad) and
+    ``W_y = STRAIGHT_LATERAL_WEIGHT`` (10 per m), both over the whole episode. A gait
     at the issue's limits (0.1 rad, 0.3 m in 30 s) pays 1 + 3 points.
 
 Every term is reported per evaluation (:meth:`Objective.terms`): ``paper_fitness``
@@ -59,7 +55,7 @@ if TYPE_CHECKING:
     from .fitness import EpisodeMetrics
 
 __all__ = ["OBJECTIVES", "Objective", "PAPER", "TERM_UNITS", "WALK_TARGET_SPEED", "WALK_SPEED_WEIGHT",
-           "STRAIGHT_HEADING_WEIGHT", "STRAIGHT_LATERAL_WEIGHT", "HEADING_WINDOW_S"]
+           "STRAIGHT_HEADING_WEIGHT", "STRAIGHT_LATERAL_WEIGHT"]
 
 #: Names of the objectives, the values of the ``Fitness`` key.
 OBJECTIVES = ("paper", "walk", "straight")
@@ -67,11 +63,8 @@ OBJECTIVES = ("paper", "walk", "straight")
 WALK_TARGET_SPEED = 0.3
 #: ``walk``: cost of a full speed shortfall (standing still), in fitness points.
 WALK_SPEED_WEIGHT = 100.0
-#: ``walk`` and ``straight``: cost per rad of heading change over ``HEADING_WINDOW_S``.
+#: ``straight``: cost per rad of heading change.
 STRAIGHT_HEADING_WEIGHT = 10.0
-#: ``walk`` and ``straight``: the scored window the heading weight is given for (s); a
-#: shorter window pays proportionally more per rad (the turn rate is charged).
-HEADING_WINDOW_S = 29.0
 #: ``straight``: cost per m of lateral deviation.
 STRAIGHT_LATERAL_WEIGHT = 10.0
 
@@ -80,7 +73,7 @@ TERM_UNITS = {
     "paper_fitness": ("", "paper fitness, eq. 1"),
     "f_t1_walk": ("Nm/m", "effort per distance, distance capped at v* T (walk)"),
     "f_speed": ("", "speed shortfall, 100 (1 - v / v*) (walk)"),
-    "f_heading": ("", "heading term, 10 per rad per 29 s scored (walk, straight)"),
+    "f_heading": ("", "heading term, 10 per rad (walk, straight)"),
     "f_lateral": ("", "lateral term, 10 per m (straight)"),
 }
 
@@ -111,11 +104,6 @@ class Objective:
         return cls(config.fitness, (config.max_time_ms - config.countdown_ms) / 1000.0)
 
     @property
-    def heading_weight(self) -> float:
-        """Cost per rad of heading change over this objective's scored window (points)."""
-        return STRAIGHT_HEADING_WEIGHT * HEADING_WINDOW_S / self.scored_s
-
-    @property
     def distance_cap(self) -> float:
         """``walk``'s cap of the forward distance in ``f_t1`` (m)."""
         return WALK_TARGET_SPEED * self.scored_s
@@ -139,12 +127,12 @@ class Objective:
                 out.update(f_t1_walk=math.nan, f_speed=math.nan, f_heading=math.nan)
             else:
                 out.update(f_t1_walk=self._f_t1_walk(m), f_speed=self._f_speed(m),
-                           f_heading=self.heading_weight * abs(m.heading))
+                           f_heading=STRAIGHT_HEADING_WEIGHT * abs(m.heading))
         else:
             if ended:
                 out.update(f_heading=math.nan, f_lateral=math.nan)
             else:
-                out.update(f_heading=self.heading_weight * abs(m.heading),
+                out.update(f_heading=STRAIGHT_HEADING_WEIGHT * abs(m.heading),
                            f_lateral=STRAIGHT_LATERAL_WEIGHT * abs(m.lateral_deviation))
         return out
 
@@ -155,10 +143,10 @@ class Objective:
             return paper_fitness(m)
         if self.name == "walk":
             value = (m.slip_percent + 0.5 * (self._f_t1_walk(m) + m.f_t2) + self._f_speed(m)
-                     + self.heading_weight * abs(m.heading))
+                     + STRAIGHT_HEADING_WEIGHT * abs(m.heading))
         else:
             value = (m.slip_percent + 0.5 * (m.f_t1 + m.f_t2)
-                     + self.heading_weight * abs(m.heading)
+                     + STRAIGHT_HEADING_WEIGHT * abs(m.heading)
                      + STRAIGHT_LATERAL_WEIGHT * abs(m.lateral_deviation))
         if not math.isfinite(value):
             return FAILURE_FITNESS

@@ -54,13 +54,8 @@ def test_walk_objective_by_hand():
     fast = _metrics(p_x=12.0, mean_speed=0.4, heading=0.0)  # past the cap and the target, straight
     assert walk.fitness(fast) == pytest.approx(12.0 + 0.5 * (1.5 / 8.8 + T2), rel=1e-12)
     assert walk.terms(fast)["f_speed"] == 0.0
-    # a short episode has a shorter cap, and pays the same turn rate as a 29 s one
-    short = Objective("walk", scored_s=9.0)
-    assert short.distance_cap == pytest.approx(2.7)
-    assert short.heading_weight == pytest.approx(10.0 * 29.0 / 9.0)
-    assert short.terms(m)["f_heading"] == pytest.approx(10.0 * 29.0 / 9.0 * 0.2)
-    assert Objective("straight", scored_s=9.0).terms(m)["f_heading"] == \
-        pytest.approx(short.terms(m)["f_heading"])
+    # a short episode has a shorter cap
+    assert Objective("walk", scored_s=9.0).distance_cap == pytest.approx(2.7)
 
 
 def test_walk_ranks_a_low_slip_shuffle_below_a_slipping_walk():
