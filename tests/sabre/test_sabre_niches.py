@@ -210,22 +210,28 @@ def niche_summary(s: Sabre) -> list:
              np.asarray(n.strategy(True).mean).tolist()) for n in s.niches.niches]
 
 
-def test_interrupted_and_resumed_run_is_bit_identical(tmp_path):
+def interrupt_and_resume(tmp_path, cfg: dict, call: int) -> tuple[Sabre, Sabre]:
+    """The run of ``cfg`` uninterrupted, and the same run killed at evaluation ``call``
+    and resumed from its checkpoint; both finished."""
     task = NoisySignal(noise=0.02)
     path = tmp_path / "run.ckpt"
-    cfg = settings("cma_niches", 2, max_generations=12, max_evaluations=None,
-                   operators={"add_kernel": 0.5}, niches={"trial_generations": 3},
-                   checkpoint={"path": str(path)})
-    reference = Sabre({**cfg, "checkpoint": {"path": None}}, start_pattern(1))
+    reference = Sabre(cfg, start_pattern(1))
     reference.run(InProcessEvaluator(task))
-    interrupted = Sabre(cfg, start_pattern(1))
+    interrupted = Sabre({**cfg, "checkpoint": {"path": str(path)}}, start_pattern(1))
     with pytest.raises(Interrupt):
-        interrupted.run(DiesAt(task, call=8))
+        interrupted.run(DiesAt(task, call=call))
     resumed = Sabre.from_checkpoint(path)
-    assert resumed.generation == 7
+    assert resumed.generation == call - 1
     resumed.run(InProcessEvaluator(task))
     assert state_summary(resumed) == state_summary(reference)
     assert niche_summary(resumed) == niche_summary(reference)
+    return reference, resumed
+
+
+def test_interrupted_and_resumed_run_is_bit_identical(tmp_path):
+    cfg = settings("cma_niches", 2, max_generations=12, max_evaluations=None,
+                   operators={"add_kernel": 0.5}, niches={"trial_generations": 3})
+    reference, _ = interrupt_and_resume(tmp_path, cfg, call=8)
     assert reference.niches.next_key > 1  # the run founded niches across the resume
 
 
@@ -248,20 +254,10 @@ def test_active_switch_reaches_pycma_and_survives_a_checkpoint(tmp_path):
 
 
 def test_trial_popsize_run_resumes_bit_identically(tmp_path):
-    task = NoisySignal(noise=0.02)
-    path = tmp_path / "run.ckpt"
     cfg = settings("cma_niches", 2, max_generations=14, max_evaluations=None,
-                   operators={"add_kernel": 1.0}, checkpoint={"path": str(path)},
+                   operators={"add_kernel": 1.0},
                    niches={"trial_generations": 2, "trial_popsize": 4})
-    reference = Sabre({**cfg, "checkpoint": {"path": None}}, start_pattern(1))
-    reference.run(InProcessEvaluator(task))
-    interrupted = Sabre(cfg, start_pattern(1))
-    with pytest.raises(Interrupt):
-        interrupted.run(DiesAt(task, call=9))
-    resumed = Sabre.from_checkpoint(path)
-    resumed.run(InProcessEvaluator(task))
-    assert state_summary(resumed) == state_summary(reference)
-    assert niche_summary(resumed) == niche_summary(reference)
+    interrupt_and_resume(tmp_path, cfg, call=9)
 
 
 def test_checkpoint_between_ask_and_tell_resumes_exactly(tmp_path):
