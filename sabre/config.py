@@ -271,6 +271,10 @@ class NicheConfig:
     diagonal: bool = _opt(True, "separable CMA-ES (a diagonal covariance); false: full")
     active: bool = _opt(True, "active CMA-ES (pycma's CMA_active: also a negative update from "
                         "the worst samples); false: positive updates only")
+    new_parameter_sigma: float | None = _opt(
+        None, "initial step of a parameter a structural mutation adds (a sensor gene's gain, a "
+        "new edge's weight), fraction of its range; null: the founding niche's step size",
+        low=0.0, strict=True, high=1.0)
 
 
 @dataclass

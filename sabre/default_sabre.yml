@@ -100,6 +100,7 @@ niches:                       # search: cma_niches only (docs/sabre.md, The nois
   trial_popsize: null         # samples of a niche on trial; the best gets the rest; null: popsize each
   diagonal: true              # separable CMA-ES; false: full covariance
   active: true                # active CMA-ES (negative updates too); false: positive only
+  new_parameter_sigma: null    # first step of a parameter a mutation adds (range fraction); null: the parent's
 
 checkpoint:
   path: null                  # e.g. runs/sabre.ckpt; written atomically after every generation

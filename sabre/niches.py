@@ -266,7 +266,11 @@ class NicheSearch:
             diagonal = cfg.niches.diagonal
             sigma0 = parent.sigma(diagonal)
             inherited = parent.step_stds(diagonal)
-            stds = [inherited.get(n, sigma0) / sigma0 for n in template.parameter_names()]
+            # a parameter the mutation added starts at its own step: a new sensor gain that
+            # moved only as far as the tuned parameters do could not find its sign
+            fresh = cfg.niches.new_parameter_sigma
+            fresh = sigma0 if fresh is None else fresh
+            stds = [inherited.get(n, fresh) / sigma0 for n in template.parameter_names()]
         template = template.copy()
         if template.fitness.valid:
             del template.fitness.values

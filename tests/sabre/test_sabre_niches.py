@@ -159,6 +159,36 @@ def test_trial_niches_draw_few_samples_and_a_winner_is_promoted():
     assert best.popsize == 12
 
 
+@pytest.mark.parametrize("fresh", [None, 0.25])
+def test_a_new_niche_gives_added_parameters_their_own_step(monkeypatch, fresh):
+    from sabre.niches import NicheSearch
+
+    founded = []
+    original = NicheSearch._found
+
+    def recording(self, sabre, template, parent, popsize=None):
+        niche = original(self, sabre, template, parent, popsize)
+        if parent is not None:
+            founded.append((parent.template.parameter_names(), parent.sigma(True), niche))
+        return niche
+
+    monkeypatch.setattr(NicheSearch, "_found", recording)
+    s = Sabre(settings("cma_niches", 1, max_evaluations=200, operators={"add_kernel": 1.0},
+                       niches={"trial_generations": 2, "new_parameter_sigma": fresh}),
+              start_pattern(1))
+    s.run(InProcessEvaluator(NoisySignal(noise=0.01)))
+    assert founded
+    for parent_names, sigma0, niche in founded:
+        names = niche.template.parameter_names()
+        steps = dict(zip(names, np.asarray(niche.stds) * sigma0, strict=True))
+        added = [n for n in names if n not in parent_names]
+        assert added  # add_kernel declares the new kernel's parameters
+        for name in added:
+            assert steps[name] == pytest.approx(sigma0 if fresh is None else fresh)
+        kept = [n for n in names if n in parent_names]
+        assert kept and all(steps[n] != pytest.approx(0.25) for n in kept)
+
+
 class ChunkedThreads(Evaluator):
     """Evaluates pickled copies of the task on threads, in ``workers`` chunks, last first."""
 
