@@ -54,7 +54,7 @@ import numpy as np
 from .genome import Genome
 from .seeds import generation_seed, niche_seed, validation_seed
 from .speciation import Species
-from .variation import STRUCTURAL_OPERATORS
+from .variation import SENSOR_OPERATORS, STRUCTURAL_OPERATORS
 
 __all__ = ["Niche", "NicheSearch", "validation_seed", "niche_seed", "found_structure"]
 
@@ -204,11 +204,11 @@ def found_structure(parent: Genome, rng: np.random.Generator, registry: Any,
                     config: Any) -> tuple[Genome, str] | None:
     """One structural mutation of ``parent`` (a copy): the operator and the genome.
 
-    Operators are tried in an order drawn in proportion to their rates in
-    ``config.operators`` (rate 0: never) until one changes the genome; None if none
-    did within a few tries.
+    Operators, the sensor-gene ones included, are tried in an order drawn in
+    proportion to their rates in ``config.operators`` (rate 0: never) until one changes
+    the genome; None if none did within a few tries.
     """
-    ops = [(k, op) for k, op in STRUCTURAL_OPERATORS.items()
+    ops = [(k, op) for k, op in {**STRUCTURAL_OPERATORS, **SENSOR_OPERATORS}.items()
            if getattr(config.operators, k, 0.0) > 0]
     if not ops:
         return None

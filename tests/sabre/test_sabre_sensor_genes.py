@@ -472,3 +472,32 @@ def test_the_reactive_example_loads_and_every_observation_has_a_port():
     graph = bagel.load_graph(graphs_dir() / cfg.initial_graph)
     for observation in cfg.sensors.observations:
         assert target_ports(graph, cfg.sensors, observation), observation
+
+
+def test_the_niche_search_founds_niches_with_sensor_genes():
+    """``search: cma_niches`` with only ``add_sensor`` founds closed-loop niches (it once
+    left the second niche empty: the niche search knew the structural operators only)."""
+    from bolero_core.evaluation import EvaluationResult
+    from sabre import Sabre
+
+    s = Sabre({"seed": 3, "population_size": 8, "max_evaluations": 200, "search": "cma_niches",
+               "niches": {"trial_generations": 2, "new_parameter_sigma": 0.2},
+               "sensors": {"observations": ["yaw"], "observation_targets":
+                           {"yaw": ["*_hip_yaw.in1"]}},
+               "operators": {"add_sensor": 1.0, "add_edge": 0.0, "remove_edge": 0.0,
+                             "add_node": 0.0, "remove_node": 0.0, "change_node_type": 0.0,
+                             "change_merge_type": 0.0, "add_kernel": 0.0,
+                             "remove_kernel": 0.0}}, EASY4)
+    rng = np.random.default_rng(0)
+    closed = {}
+    for _ in range(4):
+        todo = s.ask()
+        closed.update({n.key: n for n in s.niches.niches if sensor_genes(n.template.graph)})
+        s.tell([EvaluationResult(float(rng.random())) for _ in todo])
+    closed = list(closed.values())
+    assert closed, [(n.key, n.parent) for n in s.niches.niches]
+    for niche in closed:
+        (gene,) = sensor_genes(niche.template.graph)
+        assert gene.observation == "yaw" and gene.target.endswith("_hip_yaw.in1")
+        check_valid(niche.template)
+        assert niche.popsize == 4  # the population's other half, as a structure niche gets
