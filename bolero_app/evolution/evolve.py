@@ -338,11 +338,10 @@ class EvolutionRun:
 
             from .export import to_c_bagel
 
-            validate(genome.graph)
+            flat = to_c_bagel(genome.graph)  # flattening validates the graph first
+            validate(flat)
             text = graph_to_yaml_string(genome.graph)
             _write_text(path, text)
-            flat = to_c_bagel(genome.graph)
-            validate(flat)
             texts = (text, graph_to_yaml_string(flat))
             kept = list(self._graph_texts.items())[-3:]
             self._graph_texts = {**dict(kept), genome.uid: texts}
