@@ -9,7 +9,6 @@ it survives lateral pushes that topple the open-loop gait it was built from.
 from __future__ import annotations
 
 import numpy as np
-import pytest
 
 import locomotion_env as le
 from bolero_data import graphs_dir
@@ -47,8 +46,8 @@ def test_reactive_gait_walks_straight_from_noisy_starts() -> None:
         assert np.isfinite(r.fitness)
 
 
-@pytest.mark.slow
 def test_reactive_gait_survives_pushes_that_topple_the_open_loop_gait() -> None:
+    # 20 episodes of 30 s in two batches: about 5 s, so it runs by default
     seeds = range(10)
     cfg = le.EnvConfig()
     reactive = push_survivors(str(REACTIVE), cfg, PUSH, seeds)
