@@ -11,8 +11,8 @@
 # start-pose noise per joint; the episode's seed also draws its push times and sides), with common
 # random numbers; SABRE's validations and CMA-ES's final mean count against the budget. Each
 # cell's best is re-scored on 5 held-out draws no search sees. 30 cells of 160 evaluations
-# (320 episodes of 30 s): some 10 CPU hours; docs/results.md ("Reactive controllers") says what
-# part of it was run and how.
+# (320 episodes of 30 s), 1.5 to 3.5 minutes each: about 45 minutes on 2 idle cores
+# (docs/results.md, "Reactive controllers", has the table and what it took).
 seeds: 5
 budget: 160                   # evaluations of 2 episodes each
 population: 16
@@ -32,6 +32,7 @@ methods:
     sabre:
       search: cma_niches
       niches.trial_generations: 3
+      niches.new_parameter_sigma: 0.2   # a new gain starts with a step of 0.4 (its range is 2)
       evaluation: {episodes: 2, aggregate: mean, perturbations: {start_pose_noise: 0.05}}
       operators: {perturb: 0.9, crossover: 0.0, add_kernel: 0.0, remove_kernel: 0.0,
                   add_edge: 0.0, remove_edge: 0.0, add_node: 0.0, remove_node: 0.0,
